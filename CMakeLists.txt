@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.25)
+project(slipsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(cmake/slip_dependencies.cmake)
+
+# Our own code: strict warnings, no FMA contraction (bit-identical trajectories across builds).
+add_library(slip_options INTERFACE)
+target_compile_options(slip_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -ffp-contract=off)
+target_include_directories(slip_options INTERFACE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(slip_options INTERFACE
+  SLIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SLIP_VERSION="${PROJECT_VERSION}")
+
+enable_testing()
+add_subdirectory(engine)
+add_subdirectory(tools)
+add_subdirectory(tests)

@@ -1,0 +1,6 @@
+# slip_scenario: scene files (YAML) and headless scene runs.
+add_library(slip_scenario
+  scene_loader.cpp
+  scene_run.cpp
+)
+target_link_libraries(slip_scenario PUBLIC slip_sim slip_core PRIVATE yaml-cpp)

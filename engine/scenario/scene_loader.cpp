@@ -1,0 +1,190 @@
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "engine/core/config_error.h"
+#include "engine/scenario/scene_config.h"
+
+namespace slip {
+namespace {
+
+constexpr const char* kFormat = "slipsim-scene-1";
+constexpr double kDegToRad = M_PI / 180.0;
+
+class SceneReader {
+ public:
+  explicit SceneReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key, const std::string& problem,
+                         const std::string& hint) const {
+    ThrowConfigError({file_, node.IsDefined() ? node.Mark().line + 1 : 0, "key", key}, problem, hint);
+  }
+
+  void Keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) const {
+    if (!map.IsMap()) Fail(map, where, "expected a map", "see scenes/README.md");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        Fail(kv.first, key, "unknown key in '" + where + "'", "expected one of " + list);
+      }
+    }
+  }
+
+  double Number(const YAML::Node& map, const std::string& key, double fallback, double lo, double hi) const {
+    const YAML::Node n = map[key];
+    if (!n) return fallback;
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(n, key, "not a number", "give a plain decimal number");
+    }
+    if (!std::isfinite(v) || v < lo || v > hi)
+      Fail(n, key, "value " + n.as<std::string>() + " out of range",
+           "must lie in [" + Trim(lo) + ", " + Trim(hi) + "]");
+    return v;
+  }
+
+  std::vector<double> Numbers(const YAML::Node& map, const std::string& key, size_t count) const {
+    const YAML::Node n = map[key];
+    if (!n) return {};
+    if (!n.IsSequence() || (count > 0 && n.size() != count))
+      Fail(n, key, "expected a list of " + std::to_string(count) + " numbers", "e.g. [0, 0, 0]");
+    std::vector<double> out;
+    for (const auto& item : n) {
+      try {
+        out.push_back(item.as<double>());
+      } catch (const YAML::Exception&) {
+        Fail(item, key, "not a number in the list", "give plain decimal numbers");
+      }
+      if (!std::isfinite(out.back())) Fail(item, key, "non-finite number", "give finite numbers");
+    }
+    return out;
+  }
+
+  std::string Path(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node n = map[key];
+    if (!n || !n.IsScalar()) Fail(n.IsDefined() ? n : map, key, "missing file path", "give a path to a URDF");
+    const std::string raw = n.as<std::string>();
+    const auto resolved = ResolveScenePath(raw, file_);
+    if (!resolved) Fail(n, key, "file '" + raw + "' not found", "paths are relative to the scene or the repository");
+    return *resolved;
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  static std::string Trim(double v) {
+    std::string s = std::to_string(v);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  }
+  std::string file_;
+};
+
+WorldConfig ReadWorld(const SceneReader& r, const YAML::Node& n, bool& ground) {
+  WorldConfig w;
+  r.Keys(n, "world", {"dt_ms", "solver_iterations", "gravity_m_per_s2", "collision_margin_mm", "ground"});
+  w.dt = r.Number(n, "dt_ms", w.dt * 1e3, 0.01, 10.0) * 1e-3;
+  w.solver_iterations = static_cast<int>(r.Number(n, "solver_iterations", w.solver_iterations, 1, 10000));
+  const auto g = r.Numbers(n, "gravity_m_per_s2", 3);
+  if (!g.empty()) w.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
+  w.collision_margin = r.Number(n, "collision_margin_mm", w.collision_margin * 1e3, 0.01, 10.0) * 1e-3;
+  if (n["ground"]) ground = n["ground"].as<bool>();
+  return w;
+}
+
+std::vector<double> Degrees(const std::vector<double>& deg) {
+  std::vector<double> out;
+  for (double d : deg) out.push_back(d * kDegToRad);
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::string> ResolveScenePath(const std::string& path, const std::string& scene_file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(path);
+  if (p.is_absolute()) return fs::is_regular_file(p, ec) ? std::optional<std::string>(p.string()) : std::nullopt;
+  for (fs::path dir = fs::absolute(scene_file, ec).parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::is_regular_file(dir / p, ec)) return (dir / p).lexically_normal().string();
+    if (dir == dir.root_path()) break;
+  }
+  return std::nullopt;
+}
+
+SceneConfig LoadScene(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    ThrowConfigError({file, 0, "", ""}, "scene file not found", "check the path");
+  } catch (const YAML::Exception& e) {
+    ThrowConfigError({file, e.mark.line + 1, "", ""}, "malformed YAML: " + e.msg, "check indentation and syntax");
+  }
+  SceneReader r(file);
+  if (!root.IsMap()) ThrowConfigError({file, 0, "", ""}, "a scene is a YAML map", "see scenes/README.md");
+  r.Keys(root, "scene", {"format", "name", "description", "seed", "duration_s", "world", "arm", "gripper", "objects"});
+  const std::string format = root["format"] ? root["format"].as<std::string>() : "";
+  if (format != kFormat) r.Fail(root["format"], "format", "unsupported format '" + format + "'", std::string("expected ") + kFormat);
+
+  SceneConfig s;
+  s.file = file;
+  s.name = root["name"] ? root["name"].as<std::string>() : std::filesystem::path(file).stem().string();
+  s.description = root["description"] ? root["description"].as<std::string>() : "";
+  s.seed = static_cast<uint64_t>(r.Number(root, "seed", 1, 0, 4294967295.0));
+  s.duration = r.Number(root, "duration_s", s.duration, 0.0, 3600.0);
+  if (root["world"]) s.world = ReadWorld(r, root["world"], s.ground);
+
+  if (const YAML::Node a = root["arm"]) {
+    r.Keys(a, "arm", {"urdf", "base_xyz_m", "base_yaw_deg", "initial_joints_deg", "control_rate_hz",
+                      "acceleration_limit_deg_per_s2", "target_joints_deg"});
+    ArmConfig arm;
+    arm.urdf = r.Path(a, "urdf");
+    const auto xyz = r.Numbers(a, "base_xyz_m", 3);
+    if (!xyz.empty()) arm.base_xyz = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+    arm.base_yaw = r.Number(a, "base_yaw_deg", 0.0, -360.0, 360.0) * kDegToRad;
+    arm.initial_joints = Degrees(r.Numbers(a, "initial_joints_deg", 0));
+    arm.target_joints = Degrees(r.Numbers(a, "target_joints_deg", 0));
+    arm.control_rate_hz = r.Number(a, "control_rate_hz", arm.control_rate_hz, 1.0, 1000.0);
+    arm.acceleration_limit = r.Number(a, "acceleration_limit_deg_per_s2", arm.acceleration_limit / kDegToRad, 1.0,
+                                      1e5) * kDegToRad;
+    // rates are declared and checked: the physics step divides the control period exactly
+    const double ratio = 1.0 / (arm.control_rate_hz * s.world.dt);
+    if (std::abs(ratio - std::round(ratio)) > 1e-9)
+      r.Fail(a["control_rate_hz"], "control_rate_hz", "the physics step does not divide the control period",
+             "with dt_ms " + std::to_string(s.world.dt * 1e3) + " use e.g. 125 or 500 Hz");
+    s.arm = arm;
+  }
+  if (const YAML::Node g = root["gripper"]) {
+    r.Keys(g, "gripper", {"urdf", "mount_link", "grip_force_n"});
+    GripperConfig grip;
+    grip.urdf = r.Path(g, "urdf");
+    if (g["mount_link"]) grip.mount_link = g["mount_link"].as<std::string>();
+    grip.grip_force = r.Number(g, "grip_force_n", grip.grip_force, 0.0, 235.0);
+    if (!s.arm) r.Fail(g, "gripper", "a gripper needs an arm", "add an 'arm' section");
+    s.gripper = grip;
+  }
+  if (const YAML::Node objects = root["objects"]) {
+    if (!objects.IsSequence()) r.Fail(objects, "objects", "expected a list", "- urdf: ...");
+    for (const auto& o : objects) {
+      r.Keys(o, "objects", {"urdf", "in_grasp", "xyz_m"});
+      ObjectConfig obj;
+      obj.urdf = r.Path(o, "urdf");
+      obj.in_grasp = o["in_grasp"] ? o["in_grasp"].as<bool>() : true;
+      const auto xyz = r.Numbers(o, "xyz_m", 3);
+      if (!xyz.empty()) obj.xyz = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+      if (obj.in_grasp && !s.gripper) r.Fail(o, "in_grasp", "in_grasp needs a gripper", "add a 'gripper' section");
+      s.objects.push_back(obj);
+    }
+  }
+  return s;
+}
+
+}  // namespace slip

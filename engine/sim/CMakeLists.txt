@@ -1,0 +1,17 @@
+# slip_sim: the Bullet world, URDF/mesh loading, multibody building, the simulated arm.
+# Bullet types stay inside this module (internal/ headers are private).
+add_library(slip_sim
+  arm_servo.cpp
+  bullet_body_builder.cpp
+  contact_sidecar.cpp
+  mesh_loader.cpp
+  model_assembly.cpp
+  package_path.cpp
+  rigid_body_groups.cpp
+  robot_model.cpp
+  urdf_loader.cpp
+  world.cpp
+)
+target_link_libraries(slip_sim
+  PUBLIC slip_core Eigen3::Eigen
+  PRIVATE slip_bullet PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp spdlog::spdlog)

@@ -1,0 +1,101 @@
+#pragma once
+// The physics world: owns the Bullet multibody dynamics world and every body in it.
+// Fixed step, deterministic (same inputs -> bit-identical trajectories). A NaN or runaway
+// velocity marks the world failed (a warning, not a crash); a failed world stops advancing.
+// No Bullet type appears here.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/sim/robot_model.h"
+#include "engine/sim/world_config.h"
+
+namespace slip {
+
+enum class StepStatus { kOk, kFailed };
+
+/// What a joint servo of the world tracks (a Bullet joint motor: an implicit velocity-level
+/// servo, bounded by max_effort).
+struct JointServoCommand {
+  double position = 0.0;        // target [rad] or [m]
+  double velocity = 0.0;        // target [rad/s] or [m/s]
+  double position_gain = 1.0;   // fraction of the position error removed per step [-]
+  double velocity_gain = 1.0;   // fraction of the velocity error removed per step [-]
+  double max_effort = 0.0;      // [N m] or [N]; 0 = joint free
+};
+
+/// One contact point between two bodies, read after a step.
+struct ContactPoint {
+  int body_a = -1, link_a = -1;            // link = URDF link index
+  int body_b = -1, link_b = -1;
+  Eigen::Vector3d p_W_on_a = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d p_W_on_b = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();  // unit, from b toward a
+  double distance = 0.0;                  // negative = penetration [m]
+  double normal_force = 0.0;              // [N]
+  Eigen::Vector3d friction_force_W = Eigen::Vector3d::Zero();  // on a [N]
+};
+
+class World {
+ public:
+  explicit World(const WorldConfig& config = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldConfig& config() const;
+
+  /// Adds a model with its root link frame at X_WR. A model with moving joints becomes a
+  /// fixed-base btMultiBody; one without becomes a free rigid body (static if `fixed`).
+  /// Returns the body id. Throws ConfigError on a model Bullet cannot take.
+  int AddModel(std::shared_ptr<const RobotModel> model, const Eigen::Isometry3d& X_WR, bool fixed = false);
+  /// A static plane z = height with the given friction.
+  void AddGroundPlane(double height = 0.0, double friction = 0.5);
+
+  /// Advances one fixed step of config().dt.
+  StepStatus Step();
+  double time() const;            // [s]
+  int64_t step_count() const;
+  bool failed() const;
+  const std::string& failure() const;
+
+  int num_bodies() const;
+  const RobotModel& model(int body) const;
+  bool is_multibody(int body) const;
+
+  /// Pose of a URDF link frame in the world.
+  Eigen::Isometry3d LinkPose(int body, int link) const;
+  /// Linear velocity of the body's (group's) COM and angular velocity, world frame [m/s], [rad/s].
+  Eigen::Vector3d LinkComLinearVelocity(int body, int link) const;
+  Eigen::Vector3d LinkAngularVelocity(int body, int link) const;
+  /// World position of the COM of the rigid group holding `link` [m].
+  Eigen::Vector3d LinkGroupCom(int body, int link) const;
+
+  /// The top link of the rigid group (links welded by fixed joints) holding `link`; contact
+  /// points name links this way.
+  int LinkGroupRoot(int body, int link) const;
+
+  /// Joint positions/velocities of the movable joints in RobotModel::MovableJoints() order.
+  std::vector<double> JointPositions(int body) const;
+  std::vector<double> JointVelocities(int body) const;
+  /// Teleports joints (positions, and velocities if given); for set-up, not control.
+  void ResetJointState(int body, const std::vector<double>& q, const std::vector<double>& qd = {});
+  /// Teleports a free body (root link frame) and sets its velocity to zero.
+  void ResetBodyPose(int body, const Eigen::Isometry3d& X_WR);
+  /// Sets the servo of movable joint k (MovableJoints() order). Mimic joints are constrained
+  /// to their leader and take no servo.
+  void SetJointServo(int body, int k, const JointServoCommand& command);
+
+  /// Contact points between two bodies after the last step (every manifold point); body -1
+  /// is the static world (the ground plane).
+  std::vector<ContactPoint> Contacts(int body_a, int body_b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace slip

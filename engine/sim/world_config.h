@@ -1,0 +1,29 @@
+#pragma once
+// Settings of the physics world. Defaults follow the pybullet-style grasping set-up of
+// SPEC.md section 3: 1 ms step, many PGS iterations, millimetre margins, tiny slop.
+
+#include <Eigen/Core>
+
+namespace slip {
+
+struct WorldConfig {
+  double dt = 1e-3;                                  // fixed physics step [s]
+  int solver_iterations = 100;                       // PGS iterations per step [-]
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};          // [m/s^2]
+  double collision_margin = 0.001;                   // convex shape margin [m] (Bullet's 0.04 is larger than a pad)
+  double linear_slop = 1e-5;                         // allowed penetration [m]
+  double contact_erp = 0.2;                          // contact error reduction (rigid contacts) [-]
+  double friction_erp = 0.2;                         // friction anchor error reduction [-]
+  double residual_threshold = 1e-7;                  // PGS early exit on the squared residual [-]
+  double warmstarting_factor = 0.85;                 // [-]
+  // Always true: btMultiBodyDynamicsWorld forces two friction directions per contact, which a
+  // pinch grasp needs to resist torsion. Kept as a field so the summary states it.
+  bool two_friction_directions = true;
+  double max_linear_speed = 20.0;                    // any body faster: runaway, episode failed [m/s]
+  double max_angular_speed = 200.0;                  // [rad/s]
+};
+
+/// Checks a configuration; throws ConfigError naming `source` on a bad value.
+void ValidateWorldConfig(const WorldConfig& config, const char* source);
+
+}  // namespace slip

@@ -1,0 +1,17 @@
+# One test executable per module; each test file mirrors a source file.
+# slip_add_test(NAME LABEL SOURCES... LIBS ...)
+function(slip_add_test name label)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main slip_options)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+include(GoogleTest)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(scenario)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+  add_subdirectory(tools)
+endif()
+add_subdirectory(benchmarks)

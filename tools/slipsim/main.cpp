@@ -1,0 +1,30 @@
+// slipsim: the command-line interface (git-style subcommands).
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "engine/core/config_error.h"
+#include "tools/slipsim/inspect_command.h"
+#include "tools/slipsim/objects_command.h"
+#include "tools/slipsim/run_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"slipsim: simulate, learn and control in-hand slip (UR5 + Robotiq 2F-85 with tactile fingertips)"};
+  app.set_version_flag("--version", SLIP_VERSION);
+  app.require_subcommand(1);
+  slip::cli::AddInspectCommand(app);
+  slip::cli::AddRunCommand(app);
+  slip::cli::AddObjectsCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const slip::ConfigError& e) {
+    // bad input: one clear line, exit code 2
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
