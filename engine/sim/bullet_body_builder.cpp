@@ -181,26 +181,27 @@ void BuildMultiBody(BulletBody& body, const Eigen::Isometry3d& X_WR, const World
   mb.finalizeMultiDof();
   world.addMultiBody(&mb);
 
-  // colliders, one per group that has shapes
+  // colliders, one per group; a group without shapes still gets an empty one that collides
+  // with nothing, because Bullet only solves motors and constraints of links in a simulation island
   body.colliders.resize(body.groups.size());
   for (size_t g = 0; g < body.groups.size(); ++g) {
     const BodyGroup& group = body.groups[g];
     bool has_shapes = false;
     for (int l : group.links) has_shapes = has_shapes || !model.links[l].collisions.empty();
-    if (!has_shapes) continue;
     btCompoundShape* shape = BuildGroupShape(body, group, config.collision_margin);
     auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, static_cast<int>(g) - 1);
     collider->setCollisionShape(shape);
     collider->setUserIndex(body_id);
     collider->setUserIndex2(static_cast<int>(g));
     ApplyMaterial(*collider, GroupMaterial(body, group));
+    const int mask_all = has_shapes ? btBroadphaseProxy::AllFilter : 0;
     if (g == 0) {
       collider->setWorldTransform(mb.getBaseWorldTransform());
       world.addCollisionObject(collider.get(), btBroadphaseProxy::StaticFilter,
-                               btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+                               mask_all & ~btBroadphaseProxy::StaticFilter);
       mb.setBaseCollider(collider.get());
     } else {
-      world.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+      world.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, mask_all);
       mb.getLink(static_cast<int>(g) - 1).m_collider = collider.get();
     }
     body.colliders[g] = std::move(collider);

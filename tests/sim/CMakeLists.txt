@@ -1,3 +1,3 @@
 slip_add_test(slip_sim_tests sim
-  SOURCES mesh_loader_test.cpp urdf_loader_test.cpp world_test.cpp
+  SOURCES arm_servo_test.cpp mesh_loader_test.cpp rigid_body_groups_test.cpp urdf_loader_test.cpp world_test.cpp
   LIBS slip_sim)

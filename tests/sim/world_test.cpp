@@ -165,3 +165,32 @@ TEST(WorldTest, RejectsABadConfiguration) {
 
 }  // namespace
 }  // namespace slip
+
+namespace slip {
+namespace {
+
+TEST(WorldTest, MimicJointFollowsItsLeaderAndServoTracksTheTarget) {
+  WorldConfig config;
+  config.gravity = Eigen::Vector3d::Zero();
+  World world(config);
+  const std::string xml =
+      "<robot name=\"g\"><link name=\"base\"/>"
+      "<joint name=\"left\" type=\"prismatic\"><parent link=\"base\"/><child link=\"l\"/><axis xyz=\"0 1 0\"/>"
+      "<limit lower=\"0\" upper=\"0.04\" effort=\"50\" velocity=\"0.1\"/></joint>"
+      "<link name=\"l\">" + testing::Inertial(0.05, "0 0 0", 1e-5, 1e-5, 1e-5) + "</link>"
+      "<joint name=\"right\" type=\"prismatic\"><parent link=\"base\"/><child link=\"r\"/><axis xyz=\"0 -1 0\"/>"
+      "<limit lower=\"0\" upper=\"0.08\" effort=\"50\" velocity=\"0.1\"/><mimic joint=\"left\" multiplier=\"2\"/></joint>"
+      "<link name=\"r\">" + testing::Inertial(0.05, "0 0 0", 1e-5, 1e-5, 1e-5) + "</link></robot>";
+  const int id = world.AddModel(LoadUrdfString(xml, "g.urdf"), Eigen::Isometry3d::Identity());
+  JointServoCommand c;
+  c.position = 0.03;
+  c.max_effort = 50.0;
+  world.SetJointServo(id, 0, c);
+  for (int i = 0; i < 500; ++i) ASSERT_EQ(world.Step(), StepStatus::kOk);
+  const auto q = world.JointPositions(id);
+  EXPECT_NEAR(q[0], 0.03, 1e-5);
+  EXPECT_NEAR(q[1], 0.06, 1e-4);
+}
+
+}  // namespace
+}  // namespace slip

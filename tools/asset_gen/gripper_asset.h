@@ -1,0 +1,12 @@
+#pragma once
+// assets/robots/robotiq_2f85_tactile: a 2F-85-like parallel gripper with two prismatic fingers,
+// tactile pads and their sensor frames pad_0 / pad_1.
+
+#include "tools/asset_gen/asset_files.h"
+
+namespace slip::asset_gen {
+
+/// Adds the URDF, its contact sidecar and meshes/visual/*.obj.
+void AddGripperAsset(AssetFiles& files);
+
+}  // namespace slip::asset_gen

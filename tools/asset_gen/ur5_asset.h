@@ -1,0 +1,12 @@
+#pragma once
+// assets/robots/ur5: the UR5 (CB3) URDF in the classic ros-industrial link frames, with
+// generated visual meshes and cylinder collisions.
+
+#include "tools/asset_gen/asset_files.h"
+
+namespace slip::asset_gen {
+
+/// Adds robots/ur5/ur5.urdf and robots/ur5/meshes/visual/*.obj.
+void AddUr5Asset(AssetFiles& files);
+
+}  // namespace slip::asset_gen
