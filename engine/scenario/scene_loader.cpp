@@ -66,6 +66,23 @@ class SceneReader {
     return out;
   }
 
+  bool Bool(const YAML::Node& map, const std::string& key, bool fallback) const {
+    const YAML::Node n = map[key];
+    if (!n) return fallback;
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      Fail(n, key, "not a boolean", "use true or false");
+    }
+  }
+
+  std::string Text(const YAML::Node& map, const std::string& key, const std::string& fallback) const {
+    const YAML::Node n = map[key];
+    if (!n) return fallback;
+    if (!n.IsScalar()) Fail(n, key, "expected text", "give a plain string");
+    return n.as<std::string>();
+  }
+
   std::string Path(const YAML::Node& map, const std::string& key) const {
     const YAML::Node n = map[key];
     if (!n || !n.IsScalar()) Fail(n.IsDefined() ? n : map, key, "missing file path", "give a path to a URDF");
@@ -95,7 +112,7 @@ WorldConfig ReadWorld(const SceneReader& r, const YAML::Node& n, bool& ground) {
   const auto g = r.Numbers(n, "gravity_m_per_s2", 3);
   if (!g.empty()) w.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
   w.collision_margin = r.Number(n, "collision_margin_mm", w.collision_margin * 1e3, 0.01, 10.0) * 1e-3;
-  if (n["ground"]) ground = n["ground"].as<bool>();
+  ground = r.Bool(n, "ground", ground);
   return w;
 }
 
@@ -131,13 +148,13 @@ SceneConfig LoadScene(const std::string& file) {
   SceneReader r(file);
   if (!root.IsMap()) ThrowConfigError({file, 0, "", ""}, "a scene is a YAML map", "see scenes/README.md");
   r.Keys(root, "scene", {"format", "name", "description", "seed", "duration_s", "world", "arm", "gripper", "objects"});
-  const std::string format = root["format"] ? root["format"].as<std::string>() : "";
+  const std::string format = r.Text(root, "format", "");
   if (format != kFormat) r.Fail(root["format"], "format", "unsupported format '" + format + "'", std::string("expected ") + kFormat);
 
   SceneConfig s;
   s.file = file;
-  s.name = root["name"] ? root["name"].as<std::string>() : std::filesystem::path(file).stem().string();
-  s.description = root["description"] ? root["description"].as<std::string>() : "";
+  s.name = r.Text(root, "name", std::filesystem::path(file).stem().string());
+  s.description = r.Text(root, "description", "");
   s.seed = static_cast<uint64_t>(r.Number(root, "seed", 1, 0, 4294967295.0));
   s.duration = r.Number(root, "duration_s", s.duration, 0.0, 3600.0);
   if (root["world"]) s.world = ReadWorld(r, root["world"], s.ground);
@@ -166,7 +183,7 @@ SceneConfig LoadScene(const std::string& file) {
     r.Keys(g, "gripper", {"urdf", "mount_link", "grip_force_n"});
     GripperConfig grip;
     grip.urdf = r.Path(g, "urdf");
-    if (g["mount_link"]) grip.mount_link = g["mount_link"].as<std::string>();
+    grip.mount_link = r.Text(g, "mount_link", grip.mount_link);
     grip.grip_force = r.Number(g, "grip_force_n", grip.grip_force, 0.0, 235.0);
     if (!s.arm) r.Fail(g, "gripper", "a gripper needs an arm", "add an 'arm' section");
     s.gripper = grip;
@@ -177,7 +194,7 @@ SceneConfig LoadScene(const std::string& file) {
       r.Keys(o, "objects", {"urdf", "in_grasp", "xyz_m"});
       ObjectConfig obj;
       obj.urdf = r.Path(o, "urdf");
-      obj.in_grasp = o["in_grasp"] ? o["in_grasp"].as<bool>() : true;
+      obj.in_grasp = r.Bool(o, "in_grasp", true);
       const auto xyz = r.Numbers(o, "xyz_m", 3);
       if (!xyz.empty()) obj.xyz = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
       if (obj.in_grasp && !s.gripper) r.Fail(o, "in_grasp", "in_grasp needs a gripper", "add a 'gripper' section");

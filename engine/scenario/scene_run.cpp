@@ -156,7 +156,8 @@ void SceneRun::HashState() {
     for (size_t l = 0; l < m.links.size(); ++l) {
       const Eigen::Isometry3d X = world_->LinkPose(b, static_cast<int>(l));
       for (int i = 0; i < 3; ++i) mix(X.translation()(i));
-      for (int i = 0; i < 9; ++i) mix(X.linear()(i));
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) mix(X.linear()(r, c));
     }
   }
 }

@@ -47,7 +47,7 @@ UrdfShape Box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
   return s;
 }
 
-UrdfJoint Fixed(const std::string& name, const std::string& parent, const std::string& child,
+UrdfJoint FixedJoint(const std::string& name, const std::string& parent, const std::string& child,
                 const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
   UrdfJoint j;
   j.name = name;
@@ -166,10 +166,10 @@ void AddGripperAsset(AssetFiles& files) {
     if (!left) slide.mimic_joint = "finger_joint";
     robot.joints.push_back(slide);
     const double half_t = 0.5 * kPadSize.y();
-    robot.joints.push_back(Fixed(prefix + "_pad_joint", prefix + "_finger", prefix + "_pad",
-                                 Eigen::Vector3d(0.0, s * half_t, 0.0), Eigen::Vector3d::Zero()));
+    robot.joints.push_back(FixedJoint(prefix + "_pad_joint", prefix + "_finger", prefix + "_pad",
+                                      Eigen::Vector3d(0.0, s * half_t, 0.0), Eigen::Vector3d::Zero()));
     // sensor frame: x = base x (left) / -x (right), y = base z, z = toward the other finger
-    robot.joints.push_back(Fixed(left ? "pad_0_joint" : "pad_1_joint", prefix + "_pad",
+    robot.joints.push_back(FixedJoint(left ? "pad_0_joint" : "pad_1_joint", prefix + "_pad",
                                  left ? "pad_0" : "pad_1", Eigen::Vector3d(0.0, -s * half_t, 0.0),
                                  Eigen::Vector3d(0.5 * kPi, 0.0, left ? 0.0 : kPi)));
   }
