@@ -25,8 +25,8 @@ MeshMassProperties ComputeMassProperties(const TriangleMesh& mesh) {
     const Eigen::Vector3d s = a + b + c;
     volume += v;
     first += v * s / 4.0;
-    second += (v / 20.0) * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                            s * s.transpose());
+    second += (v / 20.0) *
+              (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
   }
   if (volume == 0.0) return out;
 

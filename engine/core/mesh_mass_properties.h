@@ -9,9 +9,9 @@ namespace slip {
 
 /// Mass properties of the solid a closed triangle mesh bounds, for density 1.
 struct MeshMassProperties {
-  double volume = 0.0;                                              // [m^3], signed (< 0: inward triangles)
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();                   // centre of mass, mesh frame [m]
-  Eigen::Matrix3d inertia_per_density = Eigen::Matrix3d::Zero();   // about com, mesh axes [m^5]
+  double volume = 0.0;                            // [m^3], signed (< 0: inward triangles)
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass, mesh frame [m]
+  Eigen::Matrix3d inertia_per_density = Eigen::Matrix3d::Zero();  // about com, mesh axes [m^5]
 };
 
 /// Exact for closed meshes (divergence theorem over signed tetrahedra). Triangles must be

@@ -25,7 +25,7 @@ struct ArmConfig {
 struct GripperConfig {
   std::string urdf;                                   // resolved absolute path; empty = none
   std::string mount_link = "tool0";
-  double grip_force = 60.0;                           // finger servo force limit [N]
+  double grip_force = 60.0;                           // normal force per finger at the force limit [N]
 };
 
 struct ObjectConfig {

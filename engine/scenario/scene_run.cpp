@@ -52,8 +52,12 @@ SceneRun::SceneRun(const SceneConfig& config) : config_(config) {
                        "expected " + std::to_string(n_arm) + " values", "one per arm joint, RTDE order");
     std::vector<double> q(movable.size(), 0.0);
     for (size_t k = 0; k < arm.initial_joints.size(); ++k) q[k] = arm.initial_joints[k];
+    // the finger servo pushes its own finger and, through the mimic gears, the others: it needs
+    // (1 + sum of |multipliers|) times the per-finger grip force
     for (size_t k = n_arm; k < movable.size(); ++k) {
-      if (!robot->joints[movable[k]].mimic && finger_joint_ < 0) finger_joint_ = static_cast<int>(k);
+      const JointModel& j = robot->joints[movable[k]];
+      if (!j.mimic && finger_joint_ < 0) finger_joint_ = static_cast<int>(k);
+      if (j.mimic) finger_force_share_ += std::abs(j.mimic->multiplier);
     }
     servo_ = std::make_unique<ArmServo>(servo);
     servo_->Reset(std::vector<double>(q.begin(), q.begin() + static_cast<long>(n_arm)));
@@ -183,7 +187,7 @@ StepStatus SceneRun::Step() {
       c.position = world_->model(robot_body_).joints[world_->model(robot_body_).MovableJoints()[finger_joint_]].upper;
       c.velocity = 0.0;
       c.position_gain = 0.05;
-      c.max_effort = config_.gripper->grip_force;
+      c.max_effort = config_.gripper->grip_force * finger_force_share_;
       world_->SetJointServo(robot_body_, finger_joint_, c);
     }
   }

@@ -63,6 +63,7 @@ class SceneRun {
   int robot_body_ = -1;
   std::vector<int> arm_joints_;       // movable indices of the arm joints
   int finger_joint_ = -1;             // movable index of the actuated finger joint
+  double finger_force_share_ = 1.0;   // finger servo force / per-finger grip force [-]
   int pad_links_[2] = {-1, -1};
   std::vector<int> object_bodies_;
   std::vector<Eigen::Isometry3d> X_pads_object0_;  // grasp frame relative to the pad frame at start

@@ -50,15 +50,21 @@ std::unique_ptr<btCollisionShape> MeshHullShape(const MeshData& mesh, double mar
   }
   shape->recalcLocalAabb();
   shape->setMargin(margin);
+  // polyhedral features let convex-convex contact clip faces: a full patch of points per step
+  // instead of one GJK point that the manifold only collects over many steps
+  shape->initializePolyhedralFeatures();
   return shape;
 }
 
 std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, double margin, const std::string& link) {
   std::unique_ptr<btCollisionShape> shape;
   switch (g.type) {
-    case GeometryType::kBox:
-      shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(0.5 * g.box_size)));
-      break;
+    case GeometryType::kBox: {
+      auto box = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(0.5 * g.box_size)));
+      box->setMargin(margin);
+      box->initializePolyhedralFeatures();
+      return box;
+    }
     case GeometryType::kCylinder:
       shape = std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, 0.5 * g.length));
       break;
@@ -107,6 +113,7 @@ void ApplyMaterial(btCollisionObject& object, const ContactMaterial& m) {
   object.setRollingFriction(m.rolling_friction > 0.0 ? m.rolling_friction : 1e-9);
   object.setRestitution(m.restitution);
   if (m.contact_stiffness > 0.0) object.setContactStiffnessAndDamping(m.contact_stiffness, m.contact_damping);
+  object.setCollisionFlags(object.getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
 }
 
 btVector3 InertiaOrFloor(const BodyGroup& g) {
