@@ -172,14 +172,12 @@ StepStatus SceneRun::Step() {
     servo_->Advance(dt);
     const auto& q_ref = servo_->reference_position();
     const auto& qd_ref = servo_->reference_velocity();
-    const auto q = world_->JointPositions(robot_body_);
     for (size_t k = 0; k < arm_joints_.size(); ++k) {
       JointServoCommand c;
       c.position = q_ref[k];
       c.velocity = qd_ref[k];
       c.max_effort = servo_->config().effort_limits[k];
       world_->SetJointServo(robot_body_, arm_joints_[k], c);
-      max_tracking_error_ = std::max(max_tracking_error_, std::abs(q[arm_joints_[k]] - q_ref[k]));
     }
     if (finger_joint_ >= 0 && config_.gripper) {
       // squeeze: drive toward closed, bounded by the grip force
@@ -192,6 +190,12 @@ StepStatus SceneRun::Step() {
     }
   }
   const StepStatus status = world_->Step();
+  if (servo_) {
+    const auto q = world_->JointPositions(robot_body_);
+    for (size_t k = 0; k < arm_joints_.size(); ++k)
+      max_tracking_error_ =
+          std::max(max_tracking_error_, std::abs(q[arm_joints_[k]] - servo_->reference_position()[k]));
+  }
   HashState();
   return status;
 }

@@ -222,7 +222,9 @@ void World::SetJointServo(int body, int k, const JointServoCommand& c) {
   BulletBody& b = impl_->body(body);
   btMultiBodyJointMotor* motor = b.motors.at(k);
   if (motor == nullptr) return;
-  motor->setPositionTarget(c.position, c.position_gain);
+  // Bullet adds the two terms; aim the position term one step back so they do not double count
+  const double velocity_share = c.velocity_gain > 0.0 ? c.velocity * impl_->config.dt : 0.0;
+  motor->setPositionTarget(c.position - velocity_share, c.position_gain);
   motor->setVelocityTarget(c.velocity, c.velocity_gain);
   motor->setMaxAppliedImpulse(c.max_effort * impl_->config.dt);
 }

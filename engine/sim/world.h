@@ -17,11 +17,14 @@ namespace slip {
 
 enum class StepStatus { kOk, kFailed };
 
-/// What a joint servo of the world tracks (a Bullet joint motor: an implicit velocity-level
-/// servo, bounded by max_effort).
+/// What a joint servo of the world tracks: a Bullet joint motor, an implicit velocity-level row
+/// bounded by max_effort * dt. Per step it changes the joint velocity by
+///   position_gain * (position - velocity * dt - q) / dt + velocity_gain * (velocity - qd),
+/// so with both gains 1 the joint lands on `position` at the end of the step moving at
+/// `velocity` (when the effort allows). Position 0-gain + velocity gain 1 is velocity control.
 struct JointServoCommand {
-  double position = 0.0;        // target [rad] or [m]
-  double velocity = 0.0;        // target [rad/s] or [m/s]
+  double position = 0.0;        // target at the end of the step [rad] or [m]
+  double velocity = 0.0;        // target velocity [rad/s] or [m/s]
   double position_gain = 1.0;   // fraction of the position error removed per step [-]
   double velocity_gain = 1.0;   // fraction of the velocity error removed per step [-]
   double max_effort = 0.0;      // [N m] or [N]; 0 = joint free

@@ -14,7 +14,7 @@ struct WorldConfig {
   double linear_slop = 1e-5;                         // allowed penetration [m]
   double contact_erp = 0.2;                          // contact error reduction (rigid contacts) [-]
   double friction_erp = 0.2;                         // friction anchor error reduction [-]
-  double residual_threshold = 1e-7;                  // PGS early exit on the squared residual [-]
+  double residual_threshold = 1e-12;                 // PGS early exit on the summed squared impulse change [N^2 s^2]
   double warmstarting_factor = 0.85;                 // [-]
   // Always true: btMultiBodyDynamicsWorld forces two friction directions per contact, which a
   // pinch grasp needs to resist torsion. Kept as a field so the summary states it.

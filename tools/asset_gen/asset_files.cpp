@@ -33,7 +33,8 @@ std::vector<std::string> CompareAssetFiles(const AssetFiles& files, const std::s
       problems.push_back("missing: " + path);
       continue;
     }
-    const std::string on_disk((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string on_disk((std::istreambuf_iterator<char>(f)),
+                              std::istreambuf_iterator<char>());
     if (on_disk == bytes) continue;
     size_t at = 0;
     while (at < on_disk.size() && at < bytes.size() && on_disk[at] == bytes[at]) ++at;

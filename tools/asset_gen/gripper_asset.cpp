@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "tools/asset_gen/contact_sidecar.h"
+#include "tools/asset_gen/sidecar_writer.h"
 #include "tools/asset_gen/obj_writer.h"
 #include "tools/asset_gen/primitive_meshes.h"
 #include "tools/asset_gen/urdf_writer.h"
@@ -15,20 +15,20 @@ const std::string kDir = "robots/robotiq_2f85_tactile/";
 const std::string kPackage = "package://robotiq_2f85_tactile/meshes/visual/";
 
 // base frame: origin on the flange, +z = approach; fingers move along y
-constexpr double kCouplingRadius = 0.0375;   // [m]
-constexpr double kCouplingLength = 0.012;    // [m]
-const Eigen::Vector3d kBodySize(0.06, 0.08, 0.078);   // [m], above the coupling
-constexpr double kBaseMass = 0.75;           // [kg]
-constexpr double kOpenHalfGap = 0.0425;      // pad surface at y = +-this when open [m]
-constexpr double kPadCentreZ = 0.13;         // [m]
+constexpr double kCouplingRadius = 0.0375;               // [m]
+constexpr double kCouplingLength = 0.012;                // [m]
+const Eigen::Vector3d kBodySize(0.06, 0.08, 0.078);      // [m], above the coupling
+constexpr double kBaseMass = 0.75;                       // [kg]
+constexpr double kOpenHalfGap = 0.0425;                  // pad surface at y = +-this when open [m]
+constexpr double kPadCentreZ = 0.13;                     // [m]
 const Eigen::Vector3d kPadSize(0.022, 0.00635, 0.0375);  // x width, y thickness, z length [m]
-constexpr double kPadMass = 0.01;            // [kg]
-const Eigen::Vector3d kFingerSize(0.024, 0.012, 0.06);    // [m]
+constexpr double kPadMass = 0.01;                        // [kg]
+const Eigen::Vector3d kFingerSize(0.024, 0.012, 0.06);   // [m]
 const Eigen::Vector3d kFingerCentre(0.0, 0.00635 + 0.006, -0.008);  // left finger frame [m]
-constexpr double kFingerMass = 0.06;         // [kg]
-constexpr double kStroke = 0.0425;           // per finger: 0 open .. pads touching [m]
-constexpr double kSpeed = 0.15;              // [m/s]
-constexpr double kForce = 235.0;             // [N]
+constexpr double kFingerMass = 0.06;                                // [kg]
+constexpr double kStroke = 0.0425;  // per finger: 0 open .. pads touching [m]
+constexpr double kSpeed = 0.15;     // [m/s]
+constexpr double kForce = 235.0;    // [N]
 
 UrdfShape MeshVisual(const std::string& stem, const UrdfMaterial& material,
                      const Eigen::Vector3d& rpy = Eigen::Vector3d::Zero()) {
@@ -48,7 +48,7 @@ UrdfShape Box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
 }
 
 UrdfJoint FixedJoint(const std::string& name, const std::string& parent, const std::string& child,
-                const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+                     const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
   UrdfJoint j;
   j.name = name;
   j.type = "fixed";
@@ -61,7 +61,7 @@ UrdfJoint FixedJoint(const std::string& name, const std::string& parent, const s
 
 }  // namespace
 
-void AddGripperAsset(AssetFiles& files) {
+UrdfRobot AddGripperAsset(AssetFiles& files) {
   const UrdfMaterial black{"robotiq_black", Eigen::Vector4d(0.1, 0.1, 0.11, 1.0)};
   const UrdfMaterial grey{"robotiq_grey", Eigen::Vector4d(0.3, 0.3, 0.32, 1.0)};
   const UrdfMaterial alu{"finger_aluminium", Eigen::Vector4d(0.72, 0.73, 0.75, 1.0)};
@@ -84,7 +84,8 @@ void AddGripperAsset(AssetFiles& files) {
     ShadedMesh finger;
     AppendMesh(finger, MakeRoundedBox(kFingerSize, 0.002, 2), X);
     AddFile(files, kDir + "meshes/visual/finger.obj", WriteObj(finger, "finger"));
-    AddFile(files, kDir + "meshes/visual/pad.obj", WriteObj(MakeRoundedBox(kPadSize, 0.001, 2), "pad"));
+    AddFile(files, kDir + "meshes/visual/pad.obj",
+            WriteObj(MakeRoundedBox(kPadSize, 0.001, 2), "pad"));
   }
 
   UrdfRobot robot;
@@ -167,11 +168,12 @@ void AddGripperAsset(AssetFiles& files) {
     robot.joints.push_back(slide);
     const double half_t = 0.5 * kPadSize.y();
     robot.joints.push_back(FixedJoint(prefix + "_pad_joint", prefix + "_finger", prefix + "_pad",
-                                      Eigen::Vector3d(0.0, s * half_t, 0.0), Eigen::Vector3d::Zero()));
+                                      Eigen::Vector3d(0.0, s * half_t, 0.0),
+                                      Eigen::Vector3d::Zero()));
     // sensor frame: x = base x (left) / -x (right), y = base z, z = toward the other finger
-    robot.joints.push_back(FixedJoint(left ? "pad_0_joint" : "pad_1_joint", prefix + "_pad",
-                                 left ? "pad_0" : "pad_1", Eigen::Vector3d(0.0, -s * half_t, 0.0),
-                                 Eigen::Vector3d(0.5 * kPi, 0.0, left ? 0.0 : kPi)));
+    robot.joints.push_back(FixedJoint(
+        left ? "pad_0_joint" : "pad_1_joint", prefix + "_pad", left ? "pad_0" : "pad_1",
+        Eigen::Vector3d(0.0, -s * half_t, 0.0), Eigen::Vector3d(0.5 * kPi, 0.0, left ? 0.0 : kPi)));
   }
   AddFile(files, kDir + "robotiq_2f85_tactile.urdf", WriteUrdf(robot));
 
@@ -190,6 +192,7 @@ void AddGripperAsset(AssetFiles& files) {
       "damping 60 N s/m is about 0.7 of critical for 3e4 N/m and the 0.07 kg finger + pad."};
   sidecar.links = {{"left_pad", silicone}, {"right_pad", silicone}};
   AddFile(files, kDir + "robotiq_2f85_tactile.contact.yaml", WriteSidecar(sidecar));
+  return robot;
 }
 
 }  // namespace slip::asset_gen

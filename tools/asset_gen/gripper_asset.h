@@ -3,10 +3,11 @@
 // tactile pads and their sensor frames pad_0 / pad_1.
 
 #include "tools/asset_gen/asset_files.h"
+#include "tools/asset_gen/urdf_writer.h"
 
 namespace slip::asset_gen {
 
-/// Adds the URDF, its contact sidecar and meshes/visual/*.obj.
-void AddGripperAsset(AssetFiles& files);
+/// Adds the URDF, its contact sidecar and meshes/visual/*.obj; returns the robot as written.
+UrdfRobot AddGripperAsset(AssetFiles& files);
 
 }  // namespace slip::asset_gen

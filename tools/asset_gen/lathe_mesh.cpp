@@ -24,7 +24,9 @@ ShadedMesh MakeLathe(const std::vector<Eigen::Vector2d>& profile, const LatheOpt
     throw std::invalid_argument("lathe profile must start and end on the axis (r = 0)");
   }
   for (int i = 1; i + 1 < n; ++i) {
-    if (!(profile[i].x() > 0.0)) throw std::invalid_argument("lathe profile interior point on the axis");
+    if (!(profile[i].x() > 0.0)) {
+      throw std::invalid_argument("lathe profile interior point on the axis");
+    }
   }
   for (int i = 0; i + 1 < n; ++i) {
     if ((profile[i + 1] - profile[i]).norm() <= 0.0) {

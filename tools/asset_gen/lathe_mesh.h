@@ -9,10 +9,10 @@
 namespace slip::asset_gen {
 
 struct LatheOptions {
-  int segments = 48;            // vertices around the axis [-]
-  double phase = 0.0;           // angle of the first vertex column about +z, from +x [rad]
-  double radius_scale = 1.0;    // multiplies every r, e.g. 1/cos(pi/segments) to circumscribe [-]
-  double crease_angle = 0.8;    // profile corners turning more than this get split normals [rad]
+  int segments = 48;          // vertices around the axis [-]
+  double phase = 0.0;         // angle of the first vertex column about +z, from +x [rad]
+  double radius_scale = 1.0;  // multiplies every r, e.g. 1/cos(pi/segments) to circumscribe [-]
+  double crease_angle = 0.8;  // profile corners turning more than this get split normals [rad]
 };
 
 /// Revolves a profile of (r, z) points [m] that starts and ends on the axis (r == 0 there, > 0

@@ -29,8 +29,7 @@ std::string Scientific(double value) {
 }
 
 std::string Triple(const Eigen::Vector3d& v, int decimals) {
-  return Trimmed(v.x(), decimals) + " " + Trimmed(v.y(), decimals) + " " +
-         Trimmed(v.z(), decimals);
+  return Trimmed(v.x(), decimals) + " " + Trimmed(v.y(), decimals) + " " + Trimmed(v.z(), decimals);
 }
 
 }  // namespace slip::asset_gen

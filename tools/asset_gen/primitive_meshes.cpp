@@ -36,8 +36,7 @@ std::vector<double> AxisGrid(double half, double fillet, int fillet_segments) {
 ShadedMesh MakeRoundedCylinder(double radius, double length, double fillet, int segments,
                                int fillet_segments) {
   const double h = 0.5 * length;
-  const std::vector<Eigen::Vector2d> corners = {
-      {0.0, -h}, {radius, -h}, {radius, h}, {0.0, h}};
+  const std::vector<Eigen::Vector2d> corners = {{0.0, -h}, {radius, -h}, {radius, h}, {0.0, h}};
   LatheOptions options;
   options.segments = segments;
   return MakeLathe(RoundCorners(corners, {0.0, fillet, fillet, 0.0}, fillet_segments), options);
@@ -53,9 +52,12 @@ ShadedMesh MakeRoundedBox(const Eigen::Vector3d& size, double fillet, int fillet
   const Eigen::Vector3d inner = half - Eigen::Vector3d::Constant(fillet);
 
   // each face: normal axis, sign, and in-plane axes (u, v) with u x v = outward normal
-  struct Face { int normal, u, v; double sign; };
-  const Face faces[6] = {{0, 1, 2, 1.0}, {0, 2, 1, -1.0}, {1, 2, 0, 1.0},
-                         {1, 0, 2, -1.0}, {2, 0, 1, 1.0}, {2, 1, 0, -1.0}};
+  struct Face {
+    int normal, u, v;
+    double sign;
+  };
+  const Face faces[6] = {{0, 1, 2, 1.0},  {0, 2, 1, -1.0}, {1, 2, 0, 1.0},
+                         {1, 0, 2, -1.0}, {2, 0, 1, 1.0},  {2, 1, 0, -1.0}};
 
   // points on the box surface map to the rounded surface; shared edges weld by exact coordinates
   ShadedMesh out;
@@ -84,7 +86,8 @@ ShadedMesh MakeRoundedBox(const Eigen::Vector3d& size, double fillet, int fillet
     };
     for (size_t i = 0; i + 1 < gu.size(); ++i) {
       for (size_t j = 0; j + 1 < gv.size(); ++j) {
-        const int a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+        const int a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1),
+                  d = point(i, j + 1);
         out.mesh.triangles.emplace_back(a, b, c);
         out.mesh.triangles.emplace_back(a, c, d);
       }

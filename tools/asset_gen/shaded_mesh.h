@@ -9,8 +9,8 @@
 namespace slip::asset_gen {
 
 struct ShadedMesh {
-  TriangleMesh mesh;                       // [m]
-  std::vector<Eigen::Vector3d> normals;    // one per vertex, unit, outward
+  TriangleMesh mesh;                     // [m]
+  std::vector<Eigen::Vector3d> normals;  // one per vertex, unit, outward
 };
 
 /// Appends src, posed by X_DS (pose of src's frame in dst's frame), to dst.

@@ -1,6 +1,7 @@
 #include "tools/asset_gen/stl_writer.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -31,7 +32,8 @@ std::string WriteBinaryStl(const TriangleMesh& mesh, const std::string& name) {
     const Eigen::Vector3d& c = mesh.vertices[t[2]];
     Eigen::Vector3d n = (b - a).cross(c - a);
     n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
-    for (int i = 0; i < 3; ++i) PutF32(out, n[i]);
+    // normals rounded to 1e-6 so last-bit differences between builds do not change the bytes
+    for (int i = 0; i < 3; ++i) PutF32(out, std::round(n[i] * 1e6) / 1e6 + 0.0);
     for (const Eigen::Vector3d* v : {&a, &b, &c}) {
       for (int i = 0; i < 3; ++i) PutF32(out, (*v)[i]);
     }

@@ -23,17 +23,17 @@ struct Part {
   double length;           // [m]
   double fillet;           // [m]
   Paint paint;
-  bool collide;            // also a collision cylinder
+  bool collide;  // also a collision cylinder
 };
 
 struct LinkSpec {
-  std::string name;        // URDF link name
-  std::string mesh_stem;   // meshes/visual/<stem>[_cap|_flange].obj
-  double mass;             // [kg], SPEC.md 2
-  Eigen::Vector3d com;     // [m], link frame, SPEC.md 2
-  double inertia_radius;   // solid-cylinder model of SPEC.md 2 [m]
-  double inertia_length;   // [m]
-  Axis inertia_axis;       // cylinder axis of the model: the link's own joint axis
+  std::string name;       // URDF link name
+  std::string mesh_stem;  // meshes/visual/<stem>[_cap|_flange].obj
+  double mass;            // [kg], SPEC.md 2
+  Eigen::Vector3d com;    // [m], link frame, SPEC.md 2
+  double inertia_radius;  // solid-cylinder model of SPEC.md 2 [m]
+  double inertia_length;  // [m]
+  Axis inertia_axis;      // cylinder axis of the model: the link's own joint axis
   std::vector<Part> parts;
 };
 
@@ -42,6 +42,8 @@ std::vector<LinkSpec> Links() {
   using V = Eigen::Vector3d;
   const Axis y = Axis::kY, z = Axis::kZ;
   const Paint g = Paint::kGrey, b = Paint::kBlue, k = Paint::kDark, none = Paint::kNone;
+  // clang-format off
+  // name, mesh stem, mass, com, inertia radius, length, axis; parts: axis, centre, r, l, fillet
   return {
       {"base_link", "base", 4.0, V(0, 0, 0), 0.06, 0.05, z,
        {{z, V(0, 0, 0.006), 0.075, 0.012, 0.003, g, true},
@@ -76,6 +78,7 @@ std::vector<LinkSpec> Links() {
         {y, V(0, 0.0798, 0), 0.0315, 0.005, 0.001, k, false},
         {y, V(0, 0.06365, 0), 0.0375, 0.0373, 0.0, none, true}}},
   };
+  // clang-format on
 }
 
 struct JointSpec {
@@ -89,20 +92,22 @@ struct JointSpec {
 std::vector<JointSpec> Joints() {
   using V = Eigen::Vector3d;
   const double h = 0.5 * kPi;
+  // clang-format off
   return {
-      {"shoulder_pan_joint", "base_link", "shoulder_link", V(0, 0, 0.089159), V(0, 0, 0),
-       V(0, 0, 1), 2 * kPi, 150.0},
-      {"shoulder_lift_joint", "shoulder_link", "upper_arm_link", V(0, 0.13585, 0), V(0, h, 0),
-       V(0, 1, 0), 2 * kPi, 150.0},
-      {"elbow_joint", "upper_arm_link", "forearm_link", V(0, -0.1197, 0.425), V(0, 0, 0),
-       V(0, 1, 0), kPi, 150.0},
-      {"wrist_1_joint", "forearm_link", "wrist_1_link", V(0, 0, 0.39225), V(0, h, 0), V(0, 1, 0),
-       2 * kPi, 28.0},
-      {"wrist_2_joint", "wrist_1_link", "wrist_2_link", V(0, 0.093, 0), V(0, 0, 0), V(0, 0, 1),
-       2 * kPi, 28.0},
-      {"wrist_3_joint", "wrist_2_link", "wrist_3_link", V(0, 0, 0.09465), V(0, 0, 0), V(0, 1, 0),
-       2 * kPi, 28.0},
+      {"shoulder_pan_joint", "base_link", "shoulder_link",
+       V(0, 0, 0.089159), V(0, 0, 0), V(0, 0, 1), 2 * kPi, 150.0},
+      {"shoulder_lift_joint", "shoulder_link", "upper_arm_link",
+       V(0, 0.13585, 0), V(0, h, 0), V(0, 1, 0), 2 * kPi, 150.0},
+      {"elbow_joint", "upper_arm_link", "forearm_link",
+       V(0, -0.1197, 0.425), V(0, 0, 0), V(0, 1, 0), kPi, 150.0},
+      {"wrist_1_joint", "forearm_link", "wrist_1_link",
+       V(0, 0, 0.39225), V(0, h, 0), V(0, 1, 0), 2 * kPi, 28.0},
+      {"wrist_2_joint", "wrist_1_link", "wrist_2_link",
+       V(0, 0.093, 0), V(0, 0, 0), V(0, 0, 1), 2 * kPi, 28.0},
+      {"wrist_3_joint", "wrist_2_link", "wrist_3_link",
+       V(0, 0, 0.09465), V(0, 0, 0), V(0, 1, 0), 2 * kPi, 28.0},
   };
+  // clang-format on
 }
 
 UrdfMaterial MaterialOf(Paint paint) {
@@ -133,7 +138,7 @@ const char* SuffixOf(Paint paint) {
 
 }  // namespace
 
-void AddUr5Asset(AssetFiles& files) {
+UrdfRobot AddUr5Asset(AssetFiles& files) {
   UrdfRobot robot;
   robot.name = "ur5";
   robot.header_comment = {
@@ -148,8 +153,8 @@ void AddUr5Asset(AssetFiles& files) {
     in.origin.xyz = spec.com;
     // cylinder model turned so its axis lies along inertia_axis (a permutation of the diagonal)
     const Eigen::Matrix3d r = RotationZTo(spec.inertia_axis);
-    in.inertia = r * CylinderInertia(spec.mass, spec.inertia_radius, spec.inertia_length) *
-                 r.transpose();
+    in.inertia =
+        r * CylinderInertia(spec.mass, spec.inertia_radius, spec.inertia_length) * r.transpose();
     in.mass = spec.mass;
     link.inertial = in;
 
@@ -212,6 +217,7 @@ void AddUr5Asset(AssetFiles& files) {
   robot.joints.push_back(flange);
 
   AddFile(files, "robots/ur5/ur5.urdf", WriteUrdf(robot));
+  return robot;
 }
 
 }  // namespace slip::asset_gen

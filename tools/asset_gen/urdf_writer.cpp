@@ -70,9 +70,10 @@ std::string WriteUrdf(const UrdfRobot& robot) {
     out += "    " + Origin(j.origin) + "\n";
     if (j.type != "fixed") {
       out += "    <axis xyz=\"" + Triple(j.axis, kLengthDecimals) + "\"/>\n";
-      out += "    <limit lower=\"" + Trimmed(j.lower, 6) + "\" upper=\"" + Trimmed(j.upper, 6) +
-             "\" effort=\"" + Trimmed(j.effort, 6) + "\" velocity=\"" + Trimmed(j.velocity, 6) +
-             "\"/>\n";
+      // limits with angle precision so +-2 pi and pi rad/s stay exact to 1e-12
+      out += "    <limit lower=\"" + Trimmed(j.lower, kAngleDecimals) + "\" upper=\"" +
+             Trimmed(j.upper, kAngleDecimals) + "\" effort=\"" + Trimmed(j.effort, 6) +
+             "\" velocity=\"" + Trimmed(j.velocity, kAngleDecimals) + "\"/>\n";
       out += "    <dynamics damping=\"" + Trimmed(j.damping, 6) + "\" friction=\"" +
              Trimmed(j.friction, 6) + "\"/>\n";
       if (j.mimic_joint) {

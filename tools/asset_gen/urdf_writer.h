@@ -14,54 +14,54 @@ struct UrdfOrigin {
 };
 
 struct UrdfInertial {
-  UrdfOrigin origin;                                 // com and inertia axes in the link frame
-  double mass = 0.0;                                 // [kg]
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero(); // about the com [kg m^2]
+  UrdfOrigin origin;                                  // com and inertia axes in the link frame
+  double mass = 0.0;                                  // [kg]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the com [kg m^2]
 };
 
 enum class UrdfGeometryType { kMesh, kBox, kCylinder };
 
 struct UrdfGeometry {
   UrdfGeometryType type = UrdfGeometryType::kMesh;
-  std::string filename;                              // mesh: package:// or relative path
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();    // box full extents [m]
-  double radius = 0.0, length = 0.0;                 // cylinder along z [m]
+  std::string filename;                            // mesh: package:// or relative path
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box full extents [m]
+  double radius = 0.0, length = 0.0;               // cylinder along z [m]
 };
 
 struct UrdfMaterial {
   std::string name;
-  Eigen::Vector4d rgba = Eigen::Vector4d::Ones();    // [0..1]
+  Eigen::Vector4d rgba = Eigen::Vector4d::Ones();  // [0..1]
 };
 
 struct UrdfShape {
   UrdfOrigin origin;
   UrdfGeometry geometry;
-  std::optional<UrdfMaterial> material;              // visuals only
+  std::optional<UrdfMaterial> material;  // visuals only
 };
 
 struct UrdfLink {
   std::string name;
-  std::optional<UrdfInertial> inertial;              // absent: a massless frame
+  std::optional<UrdfInertial> inertial;  // absent: a massless frame
   std::vector<UrdfShape> visuals;
   std::vector<UrdfShape> collisions;
 };
 
 struct UrdfJoint {
   std::string name;
-  std::string type;                                  // fixed, revolute, prismatic
+  std::string type;  // fixed, revolute, prismatic
   std::string parent, child;
   UrdfOrigin origin;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
-  double lower = 0.0, upper = 0.0;                   // [rad] or [m]
-  double effort = 0.0, velocity = 0.0;               // [N m] or [N]; [rad/s] or [m/s]
+  double lower = 0.0, upper = 0.0;      // [rad] or [m]
+  double effort = 0.0, velocity = 0.0;  // [N m] or [N]; [rad/s] or [m/s]
   double damping = 0.0, friction = 0.0;
-  std::optional<std::string> mimic_joint;            // mimic with multiplier 1, offset 0 ...
-  double mimic_multiplier = 1.0, mimic_offset = 0.0; // ... unless set here
+  std::optional<std::string> mimic_joint;             // mimic with multiplier 1, offset 0 ...
+  double mimic_multiplier = 1.0, mimic_offset = 0.0;  // ... unless set here
 };
 
 struct UrdfRobot {
   std::string name;
-  std::vector<std::string> header_comment;           // lines written as XML comments
+  std::vector<std::string> header_comment;  // lines written as XML comments
   std::vector<UrdfLink> links;
   std::vector<UrdfJoint> joints;
 };

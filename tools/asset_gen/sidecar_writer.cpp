@@ -1,4 +1,4 @@
-#include "tools/asset_gen/contact_sidecar.h"
+#include "tools/asset_gen/sidecar_writer.h"
 
 #include "tools/asset_gen/number_format.h"
 

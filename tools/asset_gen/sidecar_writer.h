@@ -9,13 +9,13 @@
 namespace slip::asset_gen {
 
 struct SidecarMaterial {
-  double lateral_friction = 0.5;          // [-]
-  double spinning_friction_m = 0.0;       // [m]
-  double rolling_friction_m = 0.0;        // [m]
-  double restitution = 0.0;               // [-]
-  double contact_stiffness_n_per_m = 0.0; // 0 = rigid
+  double lateral_friction = 0.5;           // [-]
+  double spinning_friction_m = 0.0;        // [m]
+  double rolling_friction_m = 0.0;         // [m]
+  double restitution = 0.0;                // [-]
+  double contact_stiffness_n_per_m = 0.0;  // 0 = rigid
   double contact_damping_n_s_per_m = 0.0;
-  double patch_length_mm = 0.0;           // along the object's long axis / the pad's length
+  double patch_length_mm = 0.0;  // along the object's long axis / the pad's length
   double patch_width_mm = 0.0;
   bool deformable = false;
 };
@@ -23,7 +23,7 @@ struct SidecarMaterial {
 struct SidecarObject {
   std::string id;
   std::string description;
-  int paper_object = 0;                   // 1..8, SPEC.md Table I
+  int paper_object = 0;  // 1..8, SPEC.md Table I
   double mass_kg = 0.0;
   double surface_radius_mm = 0.0;
   bool deformable = false;
@@ -32,7 +32,7 @@ struct SidecarObject {
 };
 
 struct Sidecar {
-  std::vector<std::string> header_comment;                  // "# " lines at the top
+  std::vector<std::string> header_comment;                     // "# " lines at the top
   std::vector<std::pair<std::string, SidecarMaterial>> links;  // in file order
   std::optional<SidecarObject> object;
 };
