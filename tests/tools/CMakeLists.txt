@@ -6,3 +6,4 @@ slip_add_test(slip_asset_gen_tests unit
 add_test(NAME slip_asset_gen_check
   COMMAND slip_asset_gen --check --quiet --out ${CMAKE_SOURCE_DIR}/assets)
 set_tests_properties(slip_asset_gen_check PROPERTIES LABELS unit)
+add_subdirectory(slipsim)

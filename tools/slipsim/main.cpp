@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a usage error exits 2 like other bad input
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   } catch (const slip::ConfigError& e) {
     // bad input: one clear line, exit code 2
     std::cerr << "error: " << e.what() << "\n";

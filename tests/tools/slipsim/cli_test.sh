@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# slipsim's command line: bad input gives one line and exit code 2; inspect --json reports the UR5;
+# every subcommand has --help; scene runs are deterministic.
+set -uo pipefail
+slipsim="$1"
+root="$2"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+passes=0
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then passes=$((passes + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
+}
+
+# bad files: exit 2, exactly one line on stderr naming the file, nothing on stdout
+expect_bad() {  # expect_bad NAME EXPECTED_SUBSTRING ARGS...
+  local name="$1" expected="$2"; shift 2
+  "$slipsim" "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  check "$name: exit code 2 (got $rc)" test "$rc" -eq 2
+  check "$name: one line on stderr" test "$(wc -l <"$tmp/err")" -eq 1
+  check "$name: stdout empty" test ! -s "$tmp/out"
+  check "$name: message has '$expected'" grep -qF -- "$expected" "$tmp/err"
+}
+printf '<robot name="r">\n<link name="a">\n</robot>\n' >"$tmp/malformed.urdf"
+printf '<robot name="r"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link><joint name="j" type="hinge"><parent link="a"/><child link="b"/></joint></robot>\n' >"$tmp/hinge.urdf"
+printf 'format: slipsim-scene-1\nduration_s: 1\nbogus: 3\n' >"$tmp/bad_scene.yaml"
+expect_bad missing_urdf "$tmp/none.urdf: file not found" inspect "$tmp/none.urdf"
+expect_bad malformed_urdf "$tmp/malformed.urdf:3: malformed XML" inspect "$tmp/malformed.urdf"
+expect_bad unknown_joint "joint 'j': unknown joint type 'hinge'" inspect "$tmp/hinge.urdf"
+expect_bad bad_scene "$tmp/bad_scene.yaml:3: key 'bogus': unknown key" run "$tmp/bad_scene.yaml"
+expect_bad missing_scene "scene file not found" run "$tmp/none.yaml"
+
+# inspect the UR5: 6 revolute joints in RTDE order
+"$slipsim" inspect "$root/assets/robots/ur5/ur5.urdf" --json >"$tmp/ur5.json"
+check "inspect --json exit 0" test $? -eq 0
+check "6 movable joints in RTDE order" python3 - "$tmp/ur5.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+order = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+types = {j["name"]: j["type"] for j in d["joints"]}
+assert d["movable_joints"] == order, d["movable_joints"]
+assert all(types[n] == "revolute" for n in order)
+assert abs(d["moving_mass_kg"] - 16.9939) < 1e-6, d["moving_mass_kg"]
+PY
+
+# every subcommand answers --help
+for sub in inspect run objects; do
+  "$slipsim" "$sub" --help >"$tmp/help" 2>&1
+  check "$sub --help" test $? -eq 0
+done
+
+# objects: the eight of Table I
+check "objects lists 8" test "$("$slipsim" objects --json | python3 -c 'import json,sys; print(len(json.load(sys.stdin)))')" -eq 8
+
+# a scene twice: identical trajectory hash
+h1=$("$slipsim" run "$root/scenes/basics/basics_arm_hold.yaml" --duration-s 0.3 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["trajectory_hash"])')
+h2=$("$slipsim" run "$root/scenes/basics/basics_arm_hold.yaml" --duration-s 0.3 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["trajectory_hash"])')
+check "deterministic scene hash ($h1 vs $h2)" test -n "$h1" -a "$h1" = "$h2"
+
+echo "cli: $passes passed, $fails failed"
+test "$fails" -eq 0
