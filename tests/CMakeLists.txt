@@ -9,6 +9,7 @@ endfunction()
 include(GoogleTest)
 
 add_subdirectory(core)
+add_subdirectory(tactile)
 add_subdirectory(sim)
 add_subdirectory(scenario)
 add_subdirectory(tools)

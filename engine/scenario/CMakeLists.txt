@@ -2,5 +2,6 @@
 add_library(slip_scenario
   scene_loader.cpp
   scene_run.cpp
+  slip_procedure.cpp
 )
 target_link_libraries(slip_scenario PUBLIC slip_sim slip_core PRIVATE yaml-cpp)

@@ -4,14 +4,18 @@ add_library(slip_sim
   arm_servo.cpp
   bullet_body_builder.cpp
   contact_sidecar.cpp
+  grasp_angle_sensor.cpp
   mesh_loader.cpp
   model_assembly.cpp
+  pad_compliance.cpp
   package_path.cpp
   rigid_body_groups.cpp
   robot_model.cpp
+  robotiq_gripper_model.cpp
+  slip_rig.cpp
   urdf_loader.cpp
   world.cpp
 )
 target_link_libraries(slip_sim
-  PUBLIC slip_core Eigen3::Eigen
+  PUBLIC slip_core slip_tactile Eigen3::Eigen
   PRIVATE slip_bullet PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp spdlog::spdlog)

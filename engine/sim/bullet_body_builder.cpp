@@ -99,8 +99,12 @@ btCompoundShape* BuildGroupShape(BulletBody& body, const BodyGroup& group, doubl
   return raw;
 }
 
-// the strongest material of the group's links (the group has one collider)
+// the group has one collider, so one material: a link's sidecar material first (e.g. a pad
+// welded to its finger), else the first link with collision shapes
 ContactMaterial GroupMaterial(const BulletBody& body, const BodyGroup& group) {
+  for (int l : group.links)
+    if (body.model->links[l].material.from_sidecar && !body.model->links[l].collisions.empty())
+      return body.model->links[l].material;
   for (int l : group.links)
     if (!body.model->links[l].collisions.empty()) return body.model->links[l].material;
   return body.model->links[group.root_link].material;

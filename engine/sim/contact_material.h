@@ -15,6 +15,7 @@ struct ContactMaterial {
   double patch_length = 0.0;         // contact patch extent along the object's long axis [m]; 0 = point
   double patch_width = 0.0;          // contact patch extent across it [m]
   bool deformable = false;           // soft object: softer contact, larger patch
+  bool from_sidecar = false;         // set by the contact sidecar (else Bullet-like defaults)
 };
 
 }  // namespace slip

@@ -79,6 +79,7 @@ ContactMaterial ReadMaterial(const std::string& file, const YAML::Node& n) {
   m.patch_length = ReadNumber(file, n, "patch_length_mm", 0.0, 0.0) * 1e-3;
   m.patch_width = ReadNumber(file, n, "patch_width_mm", 0.0, 0.0) * 1e-3;
   m.deformable = ReadBool(file, n, "deformable", m.deformable);
+  m.from_sidecar = true;
   return m;
 }
 

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "engine/core/config_error.h"
+#include "engine/core/pivot_model.h"
 #include "engine/sim/package_path.h"
 
 namespace slip {
@@ -362,6 +363,14 @@ void ApplySidecar(RobotModel& m, const std::string& urdf_file) {
                        "grasp frame '" + sidecar.object->grasp_frame + "' is not a link of " + urdf_file,
                        "add a massless link fixed to the body");
     m.object = sidecar.object;
+    // a graspable object's torsional friction comes from its contact patch (uniform pressure over
+    // the rectangle): Bullet combines spinning friction as s_obj * mu_pad + s_pad * mu_obj, and
+    // pads carry none, so s_obj = mu_obj * r_mean gives tau_max = mu_pad mu_obj N r_mean
+    for (LinkModel& link : m.links) {
+      ContactMaterial& mat = link.material;
+      if (mat.from_sidecar && mat.spinning_friction <= 0.0 && mat.patch_length > 0.0 && mat.patch_width > 0.0)
+        mat.spinning_friction = mat.lateral_friction * RectangleMeanRadius(mat.patch_width, mat.patch_length);
+    }
   }
 }
 

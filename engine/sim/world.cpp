@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <limits>
 
 #include "engine/core/config_error.h"
 #include "engine/sim/internal/bullet_bodies.h"
@@ -216,6 +217,54 @@ void World::ResetBodyPose(int body, const Eigen::Isometry3d& X_WR) {
   b.rigid->setLinearVelocity(btVector3(0, 0, 0));
   b.rigid->setAngularVelocity(btVector3(0, 0, 0));
   b.rigid->clearForces();
+}
+
+void World::SetBaseMotion(int body, const Eigen::Isometry3d& X_WR, const Eigen::Vector3d& v_W,
+                          const Eigen::Vector3d& w_W) {
+  BulletBody& b = impl_->body(body);
+  if (!b.multibody) throw std::invalid_argument("World::SetBaseMotion: '" + b.model->name + "' is not articulated");
+  const Eigen::Isometry3d X_WC = X_WR * b.groups[0].X_RC;
+  btMultiBody& mb = *b.multibody;
+  mb.setBaseWorldTransform(ToBt(X_WC));
+  // velocity of the COM point; Featherstone keeps base velocities in the base frame
+  const Eigen::Vector3d v_com = v_W + w_W.cross(X_WC.translation() - X_WR.translation());
+  mb.setBaseVel(ToBt(v_com));
+  mb.setBaseOmega(ToBt(w_W));
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  mb.forwardKinematics(scratch_q, scratch_m);
+  mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+}
+
+void World::SetBodyGravity(int body, const Eigen::Vector3d& gravity) {
+  BulletBody& b = impl_->body(body);
+  if (!b.rigid) throw std::invalid_argument("World::SetBodyGravity: '" + b.model->name + "' is articulated");
+  b.rigid->setGravity(ToBt(gravity));
+}
+
+void World::SetBodyVelocity(int body, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W) {
+  BulletBody& b = impl_->body(body);
+  if (!b.rigid) throw std::invalid_argument("World::SetBodyVelocity: '" + b.model->name + "' is articulated");
+  b.rigid->setLinearVelocity(ToBt(v_W));
+  b.rigid->setAngularVelocity(ToBt(w_W));
+}
+
+void World::RayDistances(int body, const Eigen::Vector3d* from, int count, const Eigen::Vector3d& direction,
+                         double length, double* distances) const {
+  const BulletBody& b = impl_->body(body);
+  const btCollisionObject* object = b.rigid ? static_cast<const btCollisionObject*>(b.rigid.get())
+                                            : static_cast<const btCollisionObject*>(b.colliders[0].get());
+  const btVector3 d = ToBt(Eigen::Vector3d(direction.normalized() * length));
+  for (int i = 0; i < count; ++i) {
+    const btVector3 a = ToBt(from[i]);
+    btTransform X_from = btTransform::getIdentity(), X_to = btTransform::getIdentity();
+    X_from.setOrigin(a);
+    X_to.setOrigin(a + d);
+    btCollisionWorld::ClosestRayResultCallback hit(a, a + d);
+    btCollisionWorld::rayTestSingle(X_from, X_to, const_cast<btCollisionObject*>(object), object->getCollisionShape(),
+                                    object->getWorldTransform(), hit);
+    distances[i] = hit.hasHit() ? hit.m_closestHitFraction * length : std::numeric_limits<double>::infinity();
+  }
 }
 
 void World::SetJointServo(int body, int k, const JointServoCommand& c) {

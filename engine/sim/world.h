@@ -88,6 +88,21 @@ class World {
   void ResetJointState(int body, const std::vector<double>& q, const std::vector<double>& qd = {});
   /// Teleports a free body (root link frame) and sets its velocity to zero.
   void ResetBodyPose(int body, const Eigen::Isometry3d& X_WR);
+  /// Moves the base of a fixed-base multibody kinematically: its root link frame goes to X_WR
+  /// with the given velocity of the root frame origin and angular velocity (world frame), and
+  /// the links follow. For an arm driven along its servo trajectory.
+  void SetBaseMotion(int body, const Eigen::Isometry3d& X_WR, const Eigen::Vector3d& v_W,
+                     const Eigen::Vector3d& w_W);
+  /// Gravity on one free body (e.g. zero while a person holds it) [m/s^2].
+  void SetBodyGravity(int body, const Eigen::Vector3d& gravity);
+  /// Sets a free body's COM velocity [m/s] and angular velocity [rad/s] (world frame). For
+  /// implicit force laws applied as velocity updates before a step.
+  void SetBodyVelocity(int body, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W);
+  /// Casts rays from[i] -> from[i] + length * direction against one body only and writes each
+  /// hit distance [m] (or +inf) into distances[i]; no allocation.
+  void RayDistances(int body, const Eigen::Vector3d* from, int count, const Eigen::Vector3d& direction,
+                    double length, double* distances) const;
+
   /// Sets the servo of movable joint k (MovableJoints() order). Mimic joints are constrained
   /// to their leader and take no servo.
   void SetJointServo(int body, int k, const JointServoCommand& command);

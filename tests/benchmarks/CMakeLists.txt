@@ -1,3 +1,4 @@
 # Google Benchmark programs, run by `tools/run bench` (never by ctest).
 add_executable(slip_bench_world world_step_benchmark.cpp)
 target_link_libraries(slip_bench_world PRIVATE slip_scenario benchmark::benchmark slip_options)
+include(${CMAKE_CURRENT_SOURCE_DIR}/tactile.cmake)

@@ -17,6 +17,8 @@ std::string Geometry(const UrdfGeometry& g) {
     case UrdfGeometryType::kCylinder:
       return "<cylinder radius=\"" + Trimmed(g.radius, kLengthDecimals) + "\" length=\"" +
              Trimmed(g.length, kLengthDecimals) + "\"/>";
+    case UrdfGeometryType::kSphere:
+      return "<sphere radius=\"" + Trimmed(g.radius, kLengthDecimals) + "\"/>";
     case UrdfGeometryType::kMesh:
       break;
   }

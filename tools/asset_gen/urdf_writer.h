@@ -19,13 +19,13 @@ struct UrdfInertial {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the com [kg m^2]
 };
 
-enum class UrdfGeometryType { kMesh, kBox, kCylinder };
+enum class UrdfGeometryType { kMesh, kBox, kCylinder, kSphere };
 
 struct UrdfGeometry {
   UrdfGeometryType type = UrdfGeometryType::kMesh;
   std::string filename;                            // mesh: package:// or relative path
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box full extents [m]
-  double radius = 0.0, length = 0.0;               // cylinder along z [m]
+  double radius = 0.0, length = 0.0;               // cylinder along z, sphere [m]
 };
 
 struct UrdfMaterial {

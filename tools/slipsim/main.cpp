@@ -9,6 +9,7 @@
 #include "tools/slipsim/inspect_command.h"
 #include "tools/slipsim/objects_command.h"
 #include "tools/slipsim/run_command.h"
+#include "tools/slipsim/slip_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"slipsim: simulate, learn and control in-hand slip (UR5 + Robotiq 2F-85 with tactile fingertips)"};
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   slip::cli::AddInspectCommand(app);
   slip::cli::AddRunCommand(app);
   slip::cli::AddObjectsCommand(app);
+  slip::cli::AddSlipCommand(app);
+  slip::cli::AddGridSearchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

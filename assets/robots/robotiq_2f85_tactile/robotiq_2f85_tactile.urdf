@@ -59,8 +59,8 @@
       <material name="pad_silicone"><color rgba="0.05 0.05 0.05 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.00635 0.0375"/></geometry>
+      <origin xyz="0 0.016825 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.02"/></geometry>
     </collision>
   </link>
   <link name="pad_0"/>
@@ -92,8 +92,8 @@
       <material name="pad_silicone"><color rgba="0.05 0.05 0.05 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.00635 0.0375"/></geometry>
+      <origin xyz="0 -0.016825 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.02"/></geometry>
     </collision>
   </link>
   <link name="pad_1"/>

@@ -1,0 +1,66 @@
+#pragma once
+// The paper's procedure as reusable steps on a SlipRig (SPEC.md section 1, "Grasp procedure"):
+// full grasp with full force, open by n units, validate, give the initial slope by turning the
+// wrist, then let the object slip freely. And the grid search for the opening.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/sim/slip_rig.h"
+
+namespace slip {
+
+struct SlipProcedureConfig {
+  int opening_units = 0;                 // n: units opened after the full grasp (0..255)
+  std::optional<double> grip_force;      // instead: hold this normal force per finger [N]
+  double slope = 10.0 * M_PI / 180.0;    // initial slope of the wrist [rad]
+  double seconds = 7.0;                  // free slip after the slope starts [s]
+  bool stop_past_180 = false;            // end as soon as the object has turned more than 180 deg
+  double settle = 0.3;                   // after each gripper command [s]
+  int validation_frames = 5;             // consecutive tactile frames with both pads in contact
+};
+
+/// One tactile frame's worth of record (100 Hz).
+struct SlipSample {
+  double time = 0.0;                     // since the slope started [s]
+  double angle = 0.0;                    // true angle [rad]
+  double label_angle = 0.0;              // accelerometer label [rad]
+  std::array<double, 2> normal_force{};  // [N]
+  double slip_distance = 0.0;            // grasp point moved along the pads [m]
+  TactileFrame frame;
+};
+
+struct SlipResult {
+  std::vector<SlipSample> samples;
+  double time_to_90 = -1.0;              // since the slope started [s]; -1 = never
+  double time_to_180 = -1.0;             // [s]; -1 = never
+  double max_angle = 0.0;                // [rad]
+  uint8_t grasp_position = 0;            // gPO after the full grasp
+  uint8_t commanded_position = 0;        // what "open n" wrote
+  std::array<double, 2> force_at_slope{};  // pad forces when the slope started [N]
+  bool validated = false;                // both pads felt the object before the slope
+  bool failed = false;
+  std::string failure;
+  PivotQuantities pivot;
+};
+
+/// Runs the procedure. `progress` (optional) gets the fraction done.
+SlipResult RunSlip(const SlipRigConfig& rig, const SlipProcedureConfig& procedure,
+                   const std::function<void(double)>& progress = {});
+
+struct GridSearchResult {
+  int opening_units = -1;                // smallest n in [0, max_units] slipping past 90 deg; -1 = none
+  double time_to_90 = -1.0;              // at that opening [s]
+  double time_to_180 = -1.0;
+  std::vector<double> max_angle_per_unit;  // [rad], for n = 0..last tried
+};
+
+/// Opens one unit at a time after a full grasp; the smallest opening at which the object slips
+/// more than 90 deg within `seconds` (SPEC: 0..15 units, 7 s).
+GridSearchResult GridSearchOpening(const SlipRigConfig& rig, int max_units = 15, double seconds = 7.0,
+                                   const std::function<void(int)>& progress = {});
+
+}  // namespace slip

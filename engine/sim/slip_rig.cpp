@@ -1,0 +1,325 @@
+#include "engine/sim/slip_rig.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "engine/core/config_error.h"
+#include "engine/core/pivot_model.h"
+#include "engine/sim/rigid_body_groups.h"
+#include "engine/sim/urdf_loader.h"
+
+namespace slip {
+namespace {
+
+constexpr double kRayBackoff = 0.005;      // rays start this far behind the pad surface [m]
+constexpr double kRayLength = 0.035;       // [m]
+constexpr double kToolRotationRate = 0.6;  // initial-slope wrist speed about the grasp axis [rad/s]
+
+std::string AssetPath(const std::string& relative) { return std::string(SLIP_SOURCE_DIR) + "/assets/" + relative; }
+
+// tool0 orientation of the rig: approach +x, fingers closing along y, grasp axis horizontal
+Eigen::Matrix3d StartToolRotation() {
+  Eigen::Matrix3d R;
+  R << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+  return R;
+}
+
+Eigen::Vector3d AngularVelocity(const Eigen::Matrix3d& R_prev, const Eigen::Matrix3d& R_next, double dt) {
+  const Eigen::AngleAxisd aa(R_next * R_prev.transpose());
+  return aa.axis() * aa.angle() / dt;
+}
+
+struct BodyGroupMass {
+  double mass = 0.0;                // [kg]
+  double com_distance = 0.0;        // [m]
+  double inertia_about_axis = 0.0;  // [kg m^2]
+};
+
+// mass properties of a single-body object about the x axis of its grasp frame
+BodyGroupMass ObjectMassAbout(const RobotModel& model, int grasp_link) {
+  const BodyGroup g = GroupRigidBodies(model)[0];
+  const Eigen::Isometry3d X_RG = model.LinkPoseInRoot(grasp_link);
+  const Eigen::Vector3d a = X_RG.linear().col(0);
+  const Eigen::Vector3d r = g.X_RC.translation() - X_RG.translation();
+  BodyGroupMass out;
+  out.mass = g.mass;
+  out.com_distance = (r - r.dot(a) * a).norm();
+  const Eigen::Matrix3d I = g.X_RC.linear() * g.principal_inertia.asDiagonal() * g.X_RC.linear().transpose();
+  out.inertia_about_axis = a.dot(I * a) + g.mass * out.com_distance * out.com_distance;
+  return out;
+}
+
+}  // namespace
+
+std::string ResolveObjectUrdf(const std::string& name_or_file) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(name_or_file, ec)) return name_or_file;
+  const std::string bundled = AssetPath("objects/" + name_or_file + "/" + name_or_file + ".urdf");
+  if (std::filesystem::is_regular_file(bundled, ec)) return bundled;
+  ThrowConfigError({name_or_file, 0, "", ""}, "no such object or file",
+                   "use an id from `slipsim objects` or a path to an object URDF");
+}
+
+SlipRig::SlipRig(const SlipRigConfig& config)
+    : config_(config), gripper_(config.gripper), label_model_(config.label) {
+  if (config_.arm_urdf.empty()) config_.arm_urdf = AssetPath("robots/ur5/ur5.urdf");
+  if (config_.gripper_urdf.empty())
+    config_.gripper_urdf = AssetPath("robots/robotiq_2f85_tactile/robotiq_2f85_tactile.urdf");
+  world_ = std::make_unique<World>(config_.world);
+  world_->AddGroundPlane(0.0);
+
+  // arm: initial joints from the closed-form IK of the start tool pose
+  arm_ = LoadUrdf(config_.arm_urdf);
+  arm_tool_link_ = arm_->FindLink("tool0");
+  if (arm_tool_link_ < 0 || arm_->MovableJoints().size() != 6)
+    ThrowConfigError({config_.arm_urdf, 0, "", ""}, "the slip rig needs a 6-joint UR arm with a tool0 frame",
+                     "use assets/robots/ur5/ur5.urdf");
+  Eigen::Isometry3d X_B_tool = Eigen::Isometry3d::Identity();
+  X_B_tool.linear() = StartToolRotation();
+  X_B_tool.translation() = config_.tool_position;
+  JointVector q_ref;
+  q_ref << 0.0, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0.0;
+  const auto q0 = kinematics_.InverseNearest(X_B_tool, q_ref);
+  if (!q0)
+    ThrowConfigError({config_.arm_urdf, 0, "", ""}, "start tool pose out of reach",
+                     "move tool_position closer to the base");
+  ArmServoConfig servo;
+  servo.control_period = 1.0 / config_.control_rate_hz;
+  for (int k : arm_->MovableJoints()) {
+    servo.velocity_limits.push_back(arm_->joints[k].velocity_limit);
+    servo.effort_limits.push_back(arm_->joints[k].effort_limit);
+  }
+  servo_ = std::make_unique<ArmServo>(servo);
+  servo_->Reset(std::vector<double>(q0->data(), q0->data() + 6));
+  X_W_tool_start_ = X_B_tool;  // arm base at the world origin
+
+  // gripper on the tool flange, fingers on the object's surface
+  const auto gripper_model = LoadUrdf(config_.gripper_urdf);
+  gripper_body_ = world_->AddModel(gripper_model, X_W_tool_start_);
+  X_W_base_prev_ = X_W_tool_start_;
+  pad_links_[0] = gripper_model->FindLink("pad_0");
+  pad_links_[1] = gripper_model->FindLink("pad_1");
+  const auto movable = gripper_model->MovableJoints();
+  if (pad_links_[0] < 0 || pad_links_[1] < 0 || movable.empty())
+    ThrowConfigError({config_.gripper_urdf, 0, "", ""}, "gripper without pad_0/pad_1 frames or finger joint",
+                     "see assets/robots/robotiq_2f85_tactile");
+  finger_upper_ = gripper_model->joints[movable[0]].upper;
+  for (size_t k = 1; k < movable.size(); ++k)
+    if (gripper_model->joints[movable[k]].mimic) follower_share_ += std::abs(gripper_model->joints[movable[k]].mimic->multiplier);
+  for (int p = 0; p < 2; ++p) finger_groups_[p] = world_->LinkGroupRoot(gripper_body_, pad_links_[p]);
+
+  // object: torsional friction of its patch, placed upright with its grasp frame between the pads
+  const auto object = LoadUrdf(config_.object_urdf);
+  if (!object->object || !(object->object->surface_radius > 0.0))
+    ThrowConfigError({ContactSidecarPath(config_.object_urdf), 0, "key", "object"},
+                     "the object needs an object block with surface_radius_mm and grasp_frame",
+                     "see assets/README.md (contact sidecar)");
+  object_grasp_link_ = object->FindLink(object->object->grasp_frame);
+  const LinkModel& body = object->links[object->root];
+  const double patch_w = body.material.patch_width, patch_l = body.material.patch_length;
+  if (!(patch_w > 0.0 && patch_l > 0.0))
+    ThrowConfigError({ContactSidecarPath(config_.object_urdf), 0, "link", body.name},
+                     "no contact patch", "give patch_length_mm and patch_width_mm");
+  const double pad_mu = gripper_model->links[pad_links_[0]].material.lateral_friction;
+  const double pad_link_mu = [&] {
+    for (const LinkModel& l : gripper_model->links)
+      if (l.material.from_sidecar) return l.material.lateral_friction;
+    return pad_mu;
+  }();
+  pivot_.friction = pad_link_mu * body.material.lateral_friction;
+  pivot_.patch_mean_radius = RectangleMeanRadius(patch_w, patch_l);
+  pivot_.torsional_viscous = config_.torsional_viscous;
+  object_ = object;
+
+  const double opening = 2.0 * object->object->surface_radius;
+  const double q_finger = std::max(0.0, finger_upper_ - 0.5 * opening);
+  std::vector<double> q(movable.size(), q_finger);
+  world_->ResetJointState(gripper_body_, q);
+  gripper_.Reset(opening);
+
+  const Eigen::Isometry3d X0 = world_->LinkPose(gripper_body_, pad_links_[0]);
+  const Eigen::Isometry3d X1 = world_->LinkPose(gripper_body_, pad_links_[1]);
+  // the rig's grasp axis points from pad 1 to pad 0: with the tool of the rig, turning the
+  // wrist positively about it swings the object out in front of the fingertips, away from the palm
+  const Eigen::Vector3d axis = X1.linear().col(2);
+  Eigen::Vector3d up = -config_.world.gravity.normalized();
+  up = (up - up.dot(axis) * axis).normalized();
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  X_WG.linear().col(0) = axis;
+  X_WG.linear().col(2) = up;
+  X_WG.linear().col(1) = up.cross(axis);
+  X_WG.translation() = 0.5 * (X0.translation() + X1.translation());
+  object_body_ = world_->AddModel(object_, X_WG * object_->LinkPoseInRoot(object_grasp_link_).inverse());
+  X_tool_pads_ = X_W_tool_start_.inverse() * X_WG;
+
+  // the hand-check quantities of the pivot
+  const BodyGroupMass mp = ObjectMassAbout(*object_, object_grasp_link_);
+  pivot_.mass = mp.mass;
+  pivot_.com_distance = mp.com_distance;
+  pivot_.inertia_about_axis = mp.inertia_about_axis;
+
+  // sensors
+  tactile_ = std::make_unique<TactileSensor>(config_.tactile, config_.seed);
+  label_model_.Reset(config_.seed ^ 0x9e3779b97f4a7c15ull);
+  const Eigen::Isometry3d X_WB = world_->LinkPose(gripper_body_, gripper_model->root);
+  const Eigen::Isometry3d X_WO = world_->LinkPose(object_body_, object_->root);
+  const Eigen::Vector3d long_axis_O = object_->LinkPoseInRoot(object_grasp_link_).linear().col(2);
+  angle_sensor_.Reset(X_WB.linear().transpose() * axis, X_WB.linear().transpose() * up, long_axis_O,
+                      X_WB.inverse() * X_WO);
+  X_pads0_grasp_ = X_WG;
+  for (int p = 0; p < 2; ++p) {
+    for (int i = 0; i < kTaxelsPerPad; ++i) {
+      const Eigen::Vector2d c = config_.tactile.layout.centre[i];
+      taxel_points_[p][i] = Eigen::Vector3d(c.x(), c.y(), -kRayBackoff);
+    }
+    pad_input_[p] = PadContactInput::NoContact();
+  }
+  UpdateTactileAndTruth();
+}
+
+SlipRig::~SlipRig() = default;
+
+const std::vector<double>& SlipRig::arm_joints() const { return servo_->reference_position(); }
+
+void SlipRig::CommandGripper(uint8_t position, uint8_t speed, uint8_t force) {
+  gripper_.Command(position, speed, force, world_->time());
+}
+
+void SlipRig::CommandGripperForce(double newtons_per_finger) { gripper_.CommandForce(newtons_per_finger); }
+
+void SlipRig::CommandToolRotation(double angle) { tool_rotation_target_ = angle; }
+
+void SlipRig::HoldObject(bool held) {
+  held_ = held;
+  world_->SetBodyGravity(object_body_, held ? Eigen::Vector3d::Zero() : config_.world.gravity);
+}
+
+void SlipRig::DriveArm() {
+  const double dt = config_.world.dt;
+  const double t = world_->time();
+  if (t + 1e-12 >= next_control_tick_) {
+    next_control_tick_ += servo_->config().control_period;
+    // the tool turns about the grasp axis through the pads' midpoint (the initial slope)
+    const double step = kToolRotationRate * servo_->config().control_period;
+    tool_rotation_ += std::clamp(tool_rotation_target_ - tool_rotation_, -step, step);
+    const Eigen::Isometry3d X_W_pads = X_W_tool_start_ * X_tool_pads_;
+    Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+    turn.linear() = Eigen::AngleAxisd(tool_rotation_, X_W_pads.linear().col(0)).toRotationMatrix();
+    turn.translation() = X_W_pads.translation() - turn.linear() * X_W_pads.translation();
+    JointVector q_now;
+    for (int k = 0; k < 6; ++k) q_now(k) = servo_->reference_position()[k];
+    if (const auto q = kinematics_.InverseNearest(turn * X_W_tool_start_, q_now))
+      servo_->CommandPosition(std::vector<double>(q->data(), q->data() + 6));
+  }
+  servo_->Advance(dt);
+  // kinematic arm: the gripper base follows the servo reference exactly
+  std::vector<double> q_all(arm_->joints.size(), 0.0);
+  const auto movable = arm_->MovableJoints();
+  for (size_t k = 0; k < movable.size(); ++k) q_all[movable[k]] = servo_->reference_position()[k];
+  const Eigen::Isometry3d X_W_tool = arm_->LinkPoseInRoot(arm_tool_link_, q_all);
+  const Eigen::Vector3d v = (X_W_tool.translation() - X_W_base_prev_.translation()) / dt;
+  const Eigen::Vector3d w = AngularVelocity(X_W_base_prev_.linear(), X_W_tool.linear(), dt);
+  world_->SetBaseMotion(gripper_body_, X_W_tool, v, w);
+  base_velocity_ = v;
+  base_omega_ = w;
+  X_W_base_prev_ = X_W_tool;
+}
+
+void SlipRig::DriveFingers() {
+  const double dt = config_.world.dt;
+  const double q = world_->JointPositions(gripper_body_)[0];
+  const double force = 0.5 * (truth_.normal_force[0] + truth_.normal_force[1]);
+  // the encoder sees the finger body: the pad surfaces' opening less both pads' compression
+  const double surface_opening = 2.0 * (finger_upper_ - q);
+  const double measured_opening = surface_opening - 2.0 * PadCompression(config_.pad, force);
+  const GripperDrive drive = gripper_.Step(world_->time(), dt, measured_opening, force);
+  // the finger body's commanded joint value; the pad spring sits between it and the surface
+  const double x_cmd = finger_upper_ - 0.5 * drive.target_opening;
+  const double compression = x_cmd - q;
+  JointServoCommand c;
+  c.position = x_cmd;
+  c.velocity = 0.0;
+  c.max_effort = follower_share_ *
+                 (compression > 0.0 ? std::min(drive.max_force, PadForce(config_.pad, compression)) : drive.max_force);
+  world_->SetJointServo(gripper_body_, 0, c);
+}
+
+void SlipRig::ApplyViscousTorsion() {
+  // tau = -beta (N0 + N1) omega_rel about the grasp axis, integrated implicitly and applied as a
+  // velocity update before the step: a rotation about the grasp axis through the pads' midpoint.
+  // (An external torque would be wrong here: Bullet's multibody contact rows do not see external
+  // torques on rigid bodies, so the friction could not react to it.)
+  const double c = config_.torsional_viscous * (truth_.normal_force[0] + truth_.normal_force[1]);
+  if (c <= 0.0) return;
+  const Eigen::Vector3d axis = world_->LinkPose(gripper_body_, pad_links_[1]).linear().col(2);
+  const Eigen::Vector3d w = world_->LinkAngularVelocity(object_body_, object_->root);
+  const Eigen::Vector3d v = world_->LinkComLinearVelocity(object_body_, object_->root);
+  const double omega = (w - base_omega_).dot(axis);
+  const double omega_new = omega / (1.0 + c * config_.world.dt / pivot_.inertia_about_axis);
+  const Eigen::Vector3d dw = (omega_new - omega) * axis;
+  const Eigen::Vector3d lever = world_->LinkGroupCom(object_body_, object_->root) - (X_W_base_prev_ * X_tool_pads_).translation();
+  world_->SetBodyVelocity(object_body_, v + dw.cross(lever), w + dw);
+}
+
+StepStatus SlipRig::Step() {
+  DriveArm();
+  DriveFingers();
+  ApplyViscousTorsion();
+  const StepStatus status = world_->Step();
+  UpdateTactileAndTruth();
+  return status;
+}
+
+Eigen::Isometry3d SlipRig::GraspFrameInWorld() const { return world_->LinkPose(object_body_, object_grasp_link_); }
+
+void SlipRig::UpdateTactileAndTruth() {
+  const double t = world_->time();
+  // normal force per pad from the solver
+  std::array<double, 2> normal{};
+  for (const ContactPoint& c : world_->Contacts(gripper_body_, object_body_))
+    for (int p = 0; p < 2; ++p)
+      if (c.link_a == finger_groups_[p]) normal[p] += c.normal_force;
+
+  const Eigen::Isometry3d X_WO = world_->LinkPose(object_body_, object_->root);
+  const Eigen::Vector3d com = world_->LinkGroupCom(object_body_, object_->root);
+  const Eigen::Vector3d v_obj = world_->LinkComLinearVelocity(object_body_, object_->root);
+  const Eigen::Vector3d w_obj = world_->LinkAngularVelocity(object_body_, object_->root);
+  const double finger_speed = world_->JointVelocities(gripper_body_)[0];
+  const bool refresh = t + 1e-12 >= next_gap_time_;
+  if (refresh) next_gap_time_ += 1.0 / config_.tactile.static_refresh_hz;
+  for (int p = 0; p < 2; ++p) {
+    const Eigen::Isometry3d X_WP = world_->LinkPose(gripper_body_, pad_links_[p]);
+    const Eigen::Vector3d n = X_WP.linear().col(2);
+    PadContactInput& in = pad_input_[p];
+    in.normal_force = normal[p];
+    if (refresh) {
+      // contact geometry: the object's surface seen from each taxel along the pad normal
+      std::array<Eigen::Vector3d, kTaxelsPerPad> from;
+      for (int i = 0; i < kTaxelsPerPad; ++i) from[i] = X_WP * taxel_points_[p][i];
+      world_->RayDistances(object_body_, from.data(), kTaxelsPerPad, n, kRayLength, in.gap.data());
+      for (double& g : in.gap) g -= kRayBackoff;
+    }
+    // the object's surface velocity relative to the pad at the pad centre, in the pad plane
+    const Eigen::Vector3d p_W = X_WP.translation();
+    const Eigen::Vector3d v_o = v_obj + w_obj.cross(p_W - com);
+    const Eigen::Vector3d v_p = base_velocity_ + base_omega_.cross(p_W - X_W_base_prev_.translation()) +
+                                finger_speed * (p == 0 ? n : Eigen::Vector3d(-n));
+    const Eigen::Vector3d rel = v_o - v_p;
+    in.slip_velocity = Eigen::Vector2d(rel.dot(X_WP.linear().col(0)), rel.dot(X_WP.linear().col(1)));
+    in.spin_velocity = (w_obj - base_omega_).dot(n);
+  }
+  tactile_->Step(t, pad_input_[0], pad_input_[1]);
+
+  // ground truth
+  const Eigen::Isometry3d X_WB = X_W_base_prev_;
+  truth_.time = t;
+  truth_.angle = angle_sensor_.Update(X_WB.inverse() * X_WO);
+  truth_.label_angle = label_model_.Label(truth_.angle);
+  const Eigen::Vector3d axis = world_->LinkPose(gripper_body_, pad_links_[1]).linear().col(2);
+  truth_.angular_velocity = (w_obj - base_omega_).dot(axis);
+  truth_.normal_force = normal;
+  const Eigen::Isometry3d X_W_pads = X_WB * X_tool_pads_;
+  truth_.slip_distance = (GraspFrameInWorld().translation() - X_W_pads.translation()).norm();
+}
+
+}  // namespace slip

@@ -1,0 +1,142 @@
+#pragma once
+// The paper's set-up as one simulated rig: a UR5 driven kinematically along its servo
+// trajectory, the 2F-85-like gripper (a dynamic multibody: its fingers, the register model
+// and compliant pads), one object held at its grasp frame, the tactile fingertips and the
+// ground-truth angle. The physics of the grasp (pad forces, friction, slip) is fully dynamic.
+//
+// Contact model (see README "Contact model"): each pad touches the object at one point on the
+// grasp axis (the pad's collision shape is a sphere whose apex is the pad centre), so Bullet's
+// manifold adds no torsion of its own; the torsional friction of the contact patch is Coulomb
+// (Bullet spinning friction = mu * r_mean of the object's patch, a uniform rectangle) plus a
+// viscous part proportional to the normal force (rubber pads), applied semi-implicitly.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "engine/core/ur_kinematics.h"
+#include "engine/sim/arm_servo.h"
+#include "engine/sim/grasp_angle_sensor.h"
+#include "engine/sim/pad_compliance.h"
+#include "engine/sim/robotiq_gripper_model.h"
+#include "engine/sim/world.h"
+#include "engine/tactile/tactile_sensor.h"
+
+namespace slip {
+
+struct SlipRigConfig {
+  WorldConfig world;                       // 1 ms step by default
+  std::string arm_urdf;                    // default: assets/robots/ur5/ur5.urdf
+  std::string gripper_urdf;                // default: assets/robots/robotiq_2f85_tactile/...
+  std::string object_urdf;                 // required
+  Eigen::Vector3d tool_position{0.45, 0.11, 0.35};  // tool0 in the arm base frame at the start [m]
+  double control_rate_hz = 125.0;          // UR CB3 cycle
+  RobotiqGripperConfig gripper;
+  PadComplianceConfig pad;
+  double torsional_viscous = 0.004;        // viscous torsion per pad and newton: tau = beta N omega [m s/rad]
+  TactileSettings tactile;
+  AccelerometerLabelConfig label;
+  uint64_t seed = 1;
+};
+
+/// Per-step quantities for recorders and metrics (ground truth included: never for controllers).
+struct SlipRigTruth {
+  double time = 0.0;                       // [s]
+  double angle = 0.0;                      // true in-hand angle [rad], unwrapped
+  double label_angle = 0.0;                // accelerometer-model label [rad]
+  double angular_velocity = 0.0;           // about the grasp axis, relative to the gripper [rad/s]
+  std::array<double, 2> normal_force{};    // per pad [N]
+  double slip_distance = 0.0;              // grasp point moved along the pads [m]
+};
+
+/// What a hand check of the pivot needs (SPEC.md section 3).
+struct PivotQuantities {
+  double mass = 0.0;                       // [kg]
+  double com_distance = 0.0;               // COM from the grasp axis [m]
+  double inertia_about_axis = 0.0;         // I_com + m d^2 about the grasp axis [kg m^2]
+  double friction = 0.0;                   // combined pad x object Coulomb coefficient [-]
+  double patch_mean_radius = 0.0;          // r_mean of the object's contact patch [m]
+  double torsional_viscous = 0.0;          // beta [m s/rad]
+  /// Coulomb torsional limit of one pad at normal force N [N m] = friction * N * r_mean.
+  double TorsionalLimit(double normal_force) const { return friction * normal_force * patch_mean_radius; }
+};
+
+class SlipRig {
+ public:
+  explicit SlipRig(const SlipRigConfig& config);
+  ~SlipRig();
+
+  // commands (what the paper's procedure or a controller does)
+  void CommandGripper(uint8_t position, uint8_t speed, uint8_t force);
+  void CommandGripperForce(double newtons_per_finger);
+  /// Rotates the tool about the grasp axis (through the pad midpoint) to `angle` [rad] from the
+  /// start pose; the UR servo takes it at its speed/acceleration limits.
+  void CommandToolRotation(double angle);
+  /// While held, gravity does not act on the object (a person holds it until the grasp closes).
+  void HoldObject(bool held);
+
+  /// One physics step: arm servo, gripper drive, contact torsion, world step, tactile, truth.
+  StepStatus Step();
+
+  // observation (what the real robot provides)
+  const RobotiqGripperStatus& gripper_status() const { return gripper_.status(); }
+  const TactileSensor& tactile() const { return *tactile_; }
+  const std::vector<double>& arm_joints() const;
+
+  // ground truth (recorders and metrics only)
+  const SlipRigTruth& truth() const { return truth_; }
+  const PivotQuantities& pivot() const { return pivot_; }
+  const RobotModel& object_model() const { return *object_; }
+  World& world() { return *world_; }
+  double time() const { return world_->time(); }
+  const SlipRigConfig& config() const { return config_; }
+
+ private:
+  void DriveArm();
+  void DriveFingers();
+  void ApplyViscousTorsion();
+  void UpdateTactileAndTruth();
+  Eigen::Isometry3d GraspFrameInWorld() const;
+
+  SlipRigConfig config_;
+  std::unique_ptr<World> world_;
+  std::shared_ptr<const RobotModel> arm_;
+  std::shared_ptr<const RobotModel> object_;
+  UrKinematics kinematics_;
+  std::unique_ptr<ArmServo> servo_;
+  RobotiqGripperModel gripper_;
+  std::unique_ptr<TactileSensor> tactile_;
+  GraspAngleSensor angle_sensor_;
+  AccelerometerLabelModel label_model_;
+  PivotQuantities pivot_;
+  SlipRigTruth truth_;
+
+  int gripper_body_ = -1, object_body_ = -1;
+  int arm_tool_link_ = -1;
+  int pad_links_[2] = {-1, -1};
+  int finger_groups_[2] = {-1, -1};        // link naming the finger's rigid group in contacts
+  int object_grasp_link_ = -1;
+  double finger_upper_ = 0.0;              // finger joint value with the pads touching [m]
+  double follower_share_ = 1.0;            // 1 + sum |mimic multipliers|
+  Eigen::Isometry3d X_W_tool_start_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_tool_pads_ = Eigen::Isometry3d::Identity();   // pad mid frame in tool0 (fingers closed on the object)
+  Eigen::Isometry3d X_W_base_prev_ = Eigen::Isometry3d::Identity();  // gripper base, latest step
+  Eigen::Vector3d base_velocity_ = Eigen::Vector3d::Zero();          // of the base origin [m/s]
+  Eigen::Vector3d base_omega_ = Eigen::Vector3d::Zero();             // [rad/s]
+  double tool_rotation_target_ = 0.0;      // [rad]
+  double tool_rotation_ = 0.0;             // current commanded rotation, rate limited [rad]
+  double next_control_tick_ = 0.0;         // [s]
+  double next_gap_time_ = 0.0;             // [s]
+  std::array<Eigen::Vector3d, kTaxelsPerPad> taxel_points_[2];
+  PadContactInput pad_input_[2];
+  Eigen::Isometry3d X_pads0_grasp_ = Eigen::Isometry3d::Identity();  // for slip distance
+  bool held_ = false;
+};
+
+/// The bundled object URDF for an id (train_a, train_b, object_3..8), or the argument itself if it
+/// is a path to a file. Throws ConfigError for an unknown id.
+std::string ResolveObjectUrdf(const std::string& name_or_file);
+
+}  // namespace slip
