@@ -73,13 +73,15 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
   // 4. the initial slope, then free slip
   r.force_at_slope = rig.truth().normal_force;
   const double t0 = rig.time();
-  const double start_angle = rig.truth().angle;
+  // angles from here on: relative to the gripper in its slip pose (after the initial slope),
+  // 0 = upright, as the paper's accelerometer read them: a sticking object starts at the slope
+  const double start_angle = rig.truth().angle - p.slope;
   rig.CommandToolRotation(p.slope);
   const int steps = static_cast<int>(std::llround(p.seconds / rig_config.world.dt));
   for (int i = 0; i < steps; ++i) {
     if (rig.Step() == StepStatus::kFailed) return fail("slip");
     const SlipRigTruth& truth = rig.truth();
-    const double angle = truth.angle - start_angle;
+    const double angle = truth.angle - start_angle;  // [rad]
     r.max_angle = std::max(r.max_angle, angle);
     const double t = rig.time() - t0;
     if (r.time_to_90 < 0.0 && angle >= M_PI / 2) r.time_to_90 = t;

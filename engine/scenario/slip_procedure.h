@@ -26,7 +26,8 @@ struct SlipProcedureConfig {
 /// One tactile frame's worth of record (100 Hz).
 struct SlipSample {
   double time = 0.0;                     // since the slope started [s]
-  double angle = 0.0;                    // true angle [rad]
+  double angle = 0.0;                    // true angle [rad], relative to the gripper's slip pose
+                                         // (upright = world up after the slope; starts at the slope)
   double label_angle = 0.0;              // accelerometer label [rad]
   std::array<double, 2> normal_force{};  // [N]
   double slip_distance = 0.0;            // grasp point moved along the pads [m]

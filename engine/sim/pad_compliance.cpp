@@ -4,25 +4,35 @@
 #include <cmath>
 
 namespace slip {
-
 double PadForce(const PadComplianceConfig& c, double compression) {
-  const double d = std::clamp(compression, 0.0, c.max_compression);
-  return c.linear_stiffness * d + c.cubic_stiffness * d * d * d;
+  if (compression <= 0.0) return 0.0;
+  return std::min(c.max_force, c.force_scale * std::expm1(compression / c.length_scale));
 }
 
 double PadCompression(const PadComplianceConfig& c, double force) {
   if (force <= 0.0) return 0.0;
-  if (force >= PadForce(c, c.max_compression)) return c.max_compression;
-  // the force is monotonic in the compression: Newton from the cubic estimate converges fast
-  double d = std::cbrt(force / c.cubic_stiffness);
-  for (int i = 0; i < 50; ++i) {
-    const double f = PadForce(c, d) - force;
-    const double df = c.linear_stiffness + 3.0 * c.cubic_stiffness * d * d;
-    const double step = f / df;
-    d = std::clamp(d - step, 0.0, c.max_compression);
-    if (std::abs(step) < 1e-15) break;
+  return c.length_scale * std::log1p(std::min(force, c.max_force) / c.force_scale);
+}
+
+double SeriesCompression(const PadComplianceConfig& pad, const SurfaceComplianceConfig& surface, double force) {
+  if (force <= 0.0) return 0.0;
+  const double skin = surface.max_compression > 0.0
+                          ? surface.max_compression * (1.0 - std::exp(-force / surface.force_scale))
+                          : 0.0;
+  return PadCompression(pad, force) + skin;
+}
+
+double SeriesForce(const PadComplianceConfig& pad, const SurfaceComplianceConfig& surface, double compression) {
+  if (compression <= 0.0) return 0.0;
+  const double f_max = pad.max_force;
+  if (compression >= SeriesCompression(pad, surface, f_max)) return f_max;
+  // the compression grows monotonically with the force: bisection to 1e-9 N
+  double lo = 0.0, hi = f_max;
+  for (int i = 0; i < 60 && hi - lo > 1e-9; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (SeriesCompression(pad, surface, mid) < compression ? lo : hi) = mid;
   }
-  return d;
+  return 0.5 * (lo + hi);
 }
 
 }  // namespace slip

@@ -1,19 +1,31 @@
 #pragma once
-// The 2F-85 pad's compliance: normal force as a function of how far the finger drive is past
-// the object's surface. Silicone pads stiffen as they compress (a cubic term), so "full grasp,
-// then open n units" lowers the force gradually down to zero over the paper's n = 0..15.
+// The compliance between the 2F-85's finger drive and the object's surface: the silicone pad,
+// stiffening exponentially as it compresses (F = F0 (exp(delta / delta0) - 1), foam-like), in
+// series with the object's own surface (a soft skin that saturates: delta = d_max (1 - exp(-F /
+// F1)); rigid objects: none). Each unit of opening (0.187 mm per finger) then lowers the force by
+// the same ratio (about 1.5x), so "full grasp, then open n units" goes gradually from the full
+// 235 N to a fraction of a newton over the paper's n = 0..15.
 
 namespace slip {
 
 struct PadComplianceConfig {
-  double linear_stiffness = 2.0e3;   // k1 [N/m]: a soft first contact
-  double cubic_stiffness = 9.6e9;    // k3 [N/m^3]: 235 N at 2.9 mm, about 15.5 units of 0.187 mm per finger
-  double max_compression = 0.006;    // the pad is this thick where it bottoms out [m]
+  double force_scale = 1.0;          // F0 [N]
+  double length_scale = 0.00046;     // delta0 [m]: 0.187 mm (one unit) multiplies the force by 1.5
+  double max_force = 400.0;          // the law is capped here (the pad bottoms out) [N]
 };
 
-/// F(delta) = k1 delta + k3 delta^3 for delta in [0, max_compression], 0 below [N].
-double PadForce(const PadComplianceConfig& c, double compression);
-/// The compression [m] at which the pad carries `force` [N] (inverse of PadForce, by Newton).
-double PadCompression(const PadComplianceConfig& c, double force);
+struct SurfaceComplianceConfig {
+  double max_compression = 0.0;      // d_max [m]; 0 = rigid surface
+  double force_scale = 10.0;         // F0 [N]
+};
+
+/// Pad alone: F(delta) = F0 (exp(delta / delta0) - 1), capped at max_force, 0 below [N].
+double PadForce(const PadComplianceConfig& pad, double compression);
+/// Its inverse [m].
+double PadCompression(const PadComplianceConfig& pad, double force);
+/// Compression [m] of pad + surface in series at a normal force [N].
+double SeriesCompression(const PadComplianceConfig& pad, const SurfaceComplianceConfig& surface, double force);
+/// Normal force [N] of pad + surface in series at a total compression [m] (inverse of the above).
+double SeriesForce(const PadComplianceConfig& pad, const SurfaceComplianceConfig& surface, double compression);
 
 }  // namespace slip

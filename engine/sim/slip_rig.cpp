@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kRayBackoff = 0.005;      // rays start this far behind the pad surface [m]
 constexpr double kRayLength = 0.035;       // [m]
-constexpr double kToolRotationRate = 0.6;  // initial-slope wrist speed about the grasp axis [rad/s]
+constexpr double kToolRotationRate = 1.0;  // initial-slope wrist speed about the grasp axis [rad/s]
 
 std::string AssetPath(const std::string& relative) { return std::string(SLIP_SOURCE_DIR) + "/assets/" + relative; }
 
@@ -110,9 +110,9 @@ SlipRig::SlipRig(const SlipRigConfig& config)
 
   // object: torsional friction of its patch, placed upright with its grasp frame between the pads
   const auto object = LoadUrdf(config_.object_urdf);
-  if (!object->object || !(object->object->surface_radius > 0.0))
+  if (!object->object)
     ThrowConfigError({ContactSidecarPath(config_.object_urdf), 0, "key", "object"},
-                     "the object needs an object block with surface_radius_mm and grasp_frame",
+                     "the object needs an object block naming its grasp_frame",
                      "see assets/README.md (contact sidecar)");
   object_grasp_link_ = object->FindLink(object->object->grasp_frame);
   const LinkModel& body = object->links[object->root];
@@ -120,23 +120,26 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   if (!(patch_w > 0.0 && patch_l > 0.0))
     ThrowConfigError({ContactSidecarPath(config_.object_urdf), 0, "link", body.name},
                      "no contact patch", "give patch_length_mm and patch_width_mm");
-  const double pad_mu = gripper_model->links[pad_links_[0]].material.lateral_friction;
-  const double pad_link_mu = [&] {
-    for (const LinkModel& l : gripper_model->links)
-      if (l.material.from_sidecar) return l.material.lateral_friction;
-    return pad_mu;
-  }();
-  pivot_.friction = pad_link_mu * body.material.lateral_friction;
+  // the pad frame hangs on the pad link, which carries the contact material
+  const int pad_joint = gripper_model->ParentJointOf(pad_links_[0]);
+  const int pad_link = pad_joint < 0 ? pad_links_[0] : gripper_model->joints[pad_joint].parent;
+  pivot_.friction = gripper_model->links[pad_link].material.lateral_friction * body.material.lateral_friction;
   pivot_.patch_mean_radius = RectangleMeanRadius(patch_w, patch_l);
   pivot_.torsional_viscous = config_.torsional_viscous;
-  object_ = object;
+  pivot_.viscous_saturation_speed = config_.viscous_saturation_speed;
+  if (object->object->deformable || body.material.deformable) surface_ = config_.soft_surface;
+  // the pad-object contact is rigid in Bullet: every compliance lives in the drive's series law
+  auto rigid_contact = std::make_shared<RobotModel>(*object);
+  for (LinkModel& l : rigid_contact->links) {
+    l.material.contact_stiffness = 0.0;
+    l.material.contact_damping = 0.0;
+  }
+  object_ = rigid_contact;
+  spinning_friction_ = object_->links[object_->root].material.spinning_friction;
 
-  const double opening = 2.0 * object->object->surface_radius;
-  const double q_finger = std::max(0.0, finger_upper_ - 0.5 * opening);
-  std::vector<double> q(movable.size(), q_finger);
+  // fingers open, the object's grasp frame between the pad centres, upright
+  std::vector<double> q(movable.size(), 0.0);
   world_->ResetJointState(gripper_body_, q);
-  gripper_.Reset(opening);
-
   const Eigen::Isometry3d X0 = world_->LinkPose(gripper_body_, pad_links_[0]);
   const Eigen::Isometry3d X1 = world_->LinkPose(gripper_body_, pad_links_[1]);
   // the rig's grasp axis points from pad 1 to pad 0: with the tool of the rig, turning the
@@ -150,6 +153,29 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   X_WG.linear().col(1) = up.cross(axis);
   X_WG.translation() = 0.5 * (X0.translation() + X1.translation());
   object_body_ = world_->AddModel(object_, X_WG * object_->LinkPoseInRoot(object_grasp_link_).inverse());
+  // close each finger onto the object's surface (found by ray casting, whatever the shape)
+  double gap = kRayLength;
+  for (const Eigen::Isometry3d& X : {X0, X1}) {
+    const Eigen::Vector3d from = X.translation() - kRayBackoff * X.linear().col(2);
+    double hit = 0.0;
+    world_->RayDistances(object_body_, &from, 1, X.linear().col(2), 0.1, &hit);
+    if (!std::isfinite(hit))
+      ThrowConfigError({config_.object_urdf, 0, "", ""}, "the object is not between the pads at its grasp frame",
+                       "the grasp frame's x axis must cross the object's collision shape");
+    gap = std::min(gap, hit - kRayBackoff);
+  }
+  if (gap < 0.0)
+    ThrowConfigError({config_.object_urdf, 0, "", ""},
+                     "the object is wider than the gripper opens (" + std::to_string(0.085 - 2.0 * gap) + " m)",
+                     "grasp it where it is at most 85 mm wide");
+  const double q_finger = std::min(finger_upper_, gap);
+  for (size_t k = 0; k < movable.size(); ++k) {
+    const JointModel& j = gripper_model->joints[movable[k]];
+    q[k] = j.mimic ? j.mimic->multiplier * q_finger + j.mimic->offset : q_finger;
+  }
+  world_->ResetJointState(gripper_body_, q);
+  gripper_.Reset(2.0 * (finger_upper_ - q_finger));
+
   X_tool_pads_ = X_W_tool_start_.inverse() * X_WG;
 
   // the hand-check quantities of the pivot
@@ -158,7 +184,8 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   pivot_.com_distance = mp.com_distance;
   pivot_.inertia_about_axis = mp.inertia_about_axis;
 
-  // sensors
+  // sensors: the fingertips are stepped at the physics rate
+  config_.tactile.input_rate_hz = 1.0 / config_.world.dt;
   tactile_ = std::make_unique<TactileSensor>(config_.tactile, config_.seed);
   label_model_.Reset(config_.seed ^ 0x9e3779b97f4a7c15ull);
   const Eigen::Isometry3d X_WB = world_->LinkPose(gripper_body_, gripper_model->root);
@@ -231,7 +258,7 @@ void SlipRig::DriveFingers() {
   const double force = 0.5 * (truth_.normal_force[0] + truth_.normal_force[1]);
   // the encoder sees the finger body: the pad surfaces' opening less both pads' compression
   const double surface_opening = 2.0 * (finger_upper_ - q);
-  const double measured_opening = surface_opening - 2.0 * PadCompression(config_.pad, force);
+  const double measured_opening = surface_opening - 2.0 * SeriesCompression(config_.pad, surface_, force);
   const GripperDrive drive = gripper_.Step(world_->time(), dt, measured_opening, force);
   // the finger body's commanded joint value; the pad spring sits between it and the surface
   const double x_cmd = finger_upper_ - 0.5 * drive.target_opening;
@@ -240,7 +267,7 @@ void SlipRig::DriveFingers() {
   c.position = x_cmd;
   c.velocity = 0.0;
   c.max_effort = follower_share_ *
-                 (compression > 0.0 ? std::min(drive.max_force, PadForce(config_.pad, compression)) : drive.max_force);
+                 (compression > 0.0 ? std::min(drive.max_force, SeriesForce(config_.pad, surface_, compression)) : drive.max_force);
   world_->SetJointServo(gripper_body_, 0, c);
 }
 
@@ -255,16 +282,31 @@ void SlipRig::ApplyViscousTorsion() {
   const Eigen::Vector3d w = world_->LinkAngularVelocity(object_body_, object_->root);
   const Eigen::Vector3d v = world_->LinkComLinearVelocity(object_body_, object_->root);
   const double omega = (w - base_omega_).dot(axis);
-  const double omega_new = omega / (1.0 + c * config_.world.dt / pivot_.inertia_about_axis);
+  // semi-implicit: the damping at the current speed, integrated implicitly
+  const double saturation = config_.viscous_saturation_speed > 0.0 ? 1.0 + std::abs(omega) / config_.viscous_saturation_speed : 1.0;
+  const double omega_new = omega / (1.0 + c / saturation * config_.world.dt / pivot_.inertia_about_axis);
   const Eigen::Vector3d dw = (omega_new - omega) * axis;
   const Eigen::Vector3d lever = world_->LinkGroupCom(object_body_, object_->root) - (X_W_base_prev_ * X_tool_pads_).translation();
   world_->SetBodyVelocity(object_body_, v + dw.cross(lever), w + dw);
+}
+
+void SlipRig::ApplyLimitSurface() {
+  // coupled force/torque friction of a soft contact (ellipsoidal limit surface, Xydas & Kao 1999):
+  // the tangential load f already carried leaves tau_max sqrt(1 - (f / mu N)^2) for torsion
+  double scale = 1.0;
+  for (int p = 0; p < 2; ++p) {
+    const double capacity = pivot_.friction * truth_.normal_force[p];
+    const double used = capacity > 0.0 ? std::min(1.0, tangential_force_[p] / capacity) : 0.0;
+    scale = std::min(scale, std::sqrt(1.0 - used * used));
+  }
+  world_->SetSpinningFriction(object_body_, object_->root, spinning_friction_ * scale);
 }
 
 StepStatus SlipRig::Step() {
   DriveArm();
   DriveFingers();
   ApplyViscousTorsion();
+  ApplyLimitSurface();
   const StepStatus status = world_->Step();
   UpdateTactileAndTruth();
   return status;
@@ -276,9 +318,14 @@ void SlipRig::UpdateTactileAndTruth() {
   const double t = world_->time();
   // normal force per pad from the solver
   std::array<double, 2> normal{};
+  std::array<Eigen::Vector3d, 2> tangential{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   for (const ContactPoint& c : world_->Contacts(gripper_body_, object_body_))
     for (int p = 0; p < 2; ++p)
-      if (c.link_a == finger_groups_[p]) normal[p] += c.normal_force;
+      if (c.link_a == finger_groups_[p]) {
+        normal[p] += c.normal_force;
+        tangential[p] += c.friction_force_W;
+      }
+  for (int p = 0; p < 2; ++p) tangential_force_[p] = tangential[p].norm();
 
   const Eigen::Isometry3d X_WO = world_->LinkPose(object_body_, object_->root);
   const Eigen::Vector3d com = world_->LinkGroupCom(object_body_, object_->root);

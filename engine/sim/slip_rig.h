@@ -35,7 +35,12 @@ struct SlipRigConfig {
   double control_rate_hz = 125.0;          // UR CB3 cycle
   RobotiqGripperConfig gripper;
   PadComplianceConfig pad;
-  double torsional_viscous = 0.004;        // viscous torsion per pad and newton: tau = beta N omega [m s/rad]
+  SurfaceComplianceConfig soft_surface{0.0004, 10.0};  // deformable objects' skin (rigid ones: none)
+  // viscous torsion of the rubber pads, per pad: tau = beta N omega / (1 + |omega| / omega_c)
+  // (rate-dependent rubber friction that saturates with sliding speed)
+  double torsional_viscous = 0.35;         // beta [m s/rad]; with omega_c calibrated so the training
+                                           // objects turn 180 deg in 3.9 / 3.6 s (paper: about 4 s)
+  double viscous_saturation_speed = 0.045; // omega_c [rad/s]
   TactileSettings tactile;
   AccelerometerLabelConfig label;
   uint64_t seed = 1;
@@ -59,6 +64,7 @@ struct PivotQuantities {
   double friction = 0.0;                   // combined pad x object Coulomb coefficient [-]
   double patch_mean_radius = 0.0;          // r_mean of the object's contact patch [m]
   double torsional_viscous = 0.0;          // beta [m s/rad]
+  double viscous_saturation_speed = 0.0;   // omega_c [rad/s]
   /// Coulomb torsional limit of one pad at normal force N [N m] = friction * N * r_mean.
   double TorsionalLimit(double normal_force) const { return friction * normal_force * patch_mean_radius; }
 };
@@ -97,6 +103,7 @@ class SlipRig {
   void DriveArm();
   void DriveFingers();
   void ApplyViscousTorsion();
+  void ApplyLimitSurface();
   void UpdateTactileAndTruth();
   Eigen::Isometry3d GraspFrameInWorld() const;
 
@@ -133,6 +140,9 @@ class SlipRig {
   PadContactInput pad_input_[2];
   Eigen::Isometry3d X_pads0_grasp_ = Eigen::Isometry3d::Identity();  // for slip distance
   bool held_ = false;
+  SurfaceComplianceConfig surface_;        // the object's skin in series with the pads
+  double spinning_friction_ = 0.0;         // the object's patch torsion length, uncoupled [m]
+  std::array<double, 2> tangential_force_{};  // friction force each pad carries [N]
 };
 
 /// The bundled object URDF for an id (train_a, train_b, object_3..8), or the argument itself if it

@@ -1,5 +1,6 @@
 #include "engine/sim/world.h"
 
+#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <spdlog/spdlog.h>
 
@@ -242,6 +243,16 @@ void World::SetBodyGravity(int body, const Eigen::Vector3d& gravity) {
   b.rigid->setGravity(ToBt(gravity));
 }
 
+void World::SetSpinningFriction(int body, int link, double spinning) {
+  BulletBody& b = impl_->body(body);
+  if (b.rigid) {
+    b.rigid->setSpinningFriction(spinning);
+    return;
+  }
+  const auto& collider = b.colliders.at(b.link_group.at(link));
+  if (collider) collider->setSpinningFriction(spinning);
+}
+
 void World::SetBodyVelocity(int body, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W) {
   BulletBody& b = impl_->body(body);
   if (!b.rigid) throw std::invalid_argument("World::SetBodyVelocity: '" + b.model->name + "' is articulated");
@@ -249,12 +260,62 @@ void World::SetBodyVelocity(int body, const Eigen::Vector3d& v_W, const Eigen::V
   b.rigid->setAngularVelocity(ToBt(w_W));
 }
 
+namespace {
+
+// distance along a ray to a convex polyhedron grown by `margin` (slab clipping over its face
+// planes); +inf on a miss. The ray is in the polyhedron's frame.
+double RayConvexPolyhedron(const btConvexPolyhedron& poly, double margin, const btVector3& origin,
+                           const btVector3& direction, double length) {
+  double t_enter = 0.0, t_exit = length;
+  for (int f = 0; f < poly.m_faces.size(); ++f) {
+    const btScalar* plane = poly.m_faces[f].m_plane;
+    const btVector3 n(plane[0], plane[1], plane[2]);
+    const double dist = n.dot(origin) + plane[3] - margin;  // > 0: outside this face
+    const double along = n.dot(direction);
+    if (std::abs(along) < 1e-15) {
+      if (dist > 0.0) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const double t = -dist / along;
+    if (along < 0.0) t_enter = std::max(t_enter, t);
+    else t_exit = std::min(t_exit, t);
+    if (t_enter > t_exit) return std::numeric_limits<double>::infinity();
+  }
+  return t_enter;
+}
+
+}  // namespace
+
 void World::RayDistances(int body, const Eigen::Vector3d* from, int count, const Eigen::Vector3d& direction,
                          double length, double* distances) const {
   const BulletBody& b = impl_->body(body);
   const btCollisionObject* object = b.rigid ? static_cast<const btCollisionObject*>(b.rigid.get())
                                             : static_cast<const btCollisionObject*>(b.colliders[0].get());
-  const btVector3 d = ToBt(Eigen::Vector3d(direction.normalized() * length));
+  const btVector3 dir = ToBt(Eigen::Vector3d(direction.normalized()));
+  for (int i = 0; i < count; ++i) distances[i] = std::numeric_limits<double>::infinity();
+  // compounds of convex polyhedra (the usual mesh hulls, boxes): exact slab clipping per child
+  const auto* compound = dynamic_cast<const btCompoundShape*>(object->getCollisionShape());
+  bool analytic = compound != nullptr;
+  if (analytic)
+    for (int c = 0; c < compound->getNumChildShapes(); ++c) {
+      const auto* poly = dynamic_cast<const btPolyhedralConvexShape*>(compound->getChildShape(c));
+      analytic = analytic && poly != nullptr && poly->getConvexPolyhedron() != nullptr;
+    }
+  if (analytic) {
+    for (int c = 0; c < compound->getNumChildShapes(); ++c) {
+      const auto* poly = static_cast<const btPolyhedralConvexShape*>(compound->getChildShape(c));
+      const btTransform X_child_W = (object->getWorldTransform() * compound->getChildTransform(c)).inverse();
+      const btVector3 d_local = X_child_W.getBasis() * dir;
+      for (int i = 0; i < count; ++i) {
+        const double t = RayConvexPolyhedron(*poly->getConvexPolyhedron(), poly->getMargin(),
+                                             X_child_W * ToBt(from[i]), d_local, length);
+        distances[i] = std::min(distances[i], t);
+      }
+    }
+    return;
+  }
+  // anything else: Bullet's ray test against this one object
+  const btVector3 d = dir * length;
   for (int i = 0; i < count; ++i) {
     const btVector3 a = ToBt(from[i]);
     btTransform X_from = btTransform::getIdentity(), X_to = btTransform::getIdentity();
@@ -263,7 +324,7 @@ void World::RayDistances(int body, const Eigen::Vector3d* from, int count, const
     btCollisionWorld::ClosestRayResultCallback hit(a, a + d);
     btCollisionWorld::rayTestSingle(X_from, X_to, const_cast<btCollisionObject*>(object), object->getCollisionShape(),
                                     object->getWorldTransform(), hit);
-    distances[i] = hit.hasHit() ? hit.m_closestHitFraction * length : std::numeric_limits<double>::infinity();
+    if (hit.hasHit()) distances[i] = hit.m_closestHitFraction * length;
   }
 }
 

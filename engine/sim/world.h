@@ -95,6 +95,8 @@ class World {
                      const Eigen::Vector3d& w_W);
   /// Gravity on one free body (e.g. zero while a person holds it) [m/s^2].
   void SetBodyGravity(int body, const Eigen::Vector3d& gravity);
+  /// Sets the spinning (torsional) friction length of the collider of `link`'s group [m].
+  void SetSpinningFriction(int body, int link, double spinning);
   /// Sets a free body's COM velocity [m/s] and angular velocity [rad/s] (world frame). For
   /// implicit force laws applied as velocity updates before a step.
   void SetBodyVelocity(int body, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W);

@@ -5,6 +5,7 @@ add_library(slip_asset_gen_lib STATIC
   asset_files.cpp
   sidecar_writer.cpp
   gripper_asset.cpp
+  extrusion_mesh.cpp
   lathe_mesh.cpp
   number_format.cpp
   obj_writer.cpp

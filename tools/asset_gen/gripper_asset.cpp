@@ -20,7 +20,7 @@ constexpr double kCouplingLength = 0.012;                // [m]
 const Eigen::Vector3d kBodySize(0.06, 0.08, 0.078);      // [m], above the coupling
 constexpr double kBaseMass = 0.75;                       // [kg]
 constexpr double kOpenHalfGap = 0.0425;                  // pad surface at y = +-this when open [m]
-constexpr double kPadCentreZ = 0.13;                     // [m]
+constexpr double kPadCentreZ = 0.145;                    // [m]: 55 mm clear of the palm, so held objects can turn
 const Eigen::Vector3d kPadSize(0.022, 0.00635, 0.0375);  // x width, y thickness, z length [m]
 constexpr double kPadMass = 0.01;                        // [kg]
 // the pad's physics contact: a sphere whose apex is the centre of the pad surface, so the contact

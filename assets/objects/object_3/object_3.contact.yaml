@@ -4,7 +4,7 @@
 format: slipsim-contact-1
 links:
   body:
-    lateral_friction: 0.60
+    lateral_friction: 0.75
     spinning_friction_m: 0.000000
     rolling_friction_m: 0.000000
     restitution: 0.00

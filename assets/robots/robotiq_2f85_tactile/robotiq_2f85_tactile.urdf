@@ -100,7 +100,7 @@
   <joint name="finger_joint" type="prismatic">
     <parent link="robotiq_base"/>
     <child link="left_finger"/>
-    <origin xyz="0 0.0425 0.13" rpy="0 0 0"/>
+    <origin xyz="0 0.0425 0.145" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="0" upper="0.0425" effort="235" velocity="0.15"/>
     <dynamics damping="0" friction="0"/>
@@ -118,7 +118,7 @@
   <joint name="right_finger_joint" type="prismatic">
     <parent link="robotiq_base"/>
     <child link="right_finger"/>
-    <origin xyz="0 -0.0425 0.13" rpy="0 0 0"/>
+    <origin xyz="0 -0.0425 0.145" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="0" upper="0.0425" effort="235" velocity="0.15"/>
     <dynamics damping="0" friction="0"/>

@@ -1,0 +1,34 @@
+// The slip scene of issue 3: UR5 (kinematic, servo at 125 Hz) + 2F-85 with tactile pads + an
+// object slipping freely, physics at 1 kHz. "real_time_factor" = simulated s per wall-clock s.
+
+#include <benchmark/benchmark.h>
+
+#include "engine/scenario/slip_procedure.h"
+
+namespace slip {
+namespace {
+
+void BM_SlipRigStep(benchmark::State& state) {
+  SlipRigConfig config;
+  config.object_urdf = ResolveObjectUrdf(state.range(0) == 0 ? "train_b" : "train_a");
+  config.world.solver_iterations = static_cast<int>(state.range(1));
+  SlipRig rig(config);
+  // the paper's procedure up to the free slip: full grasp, open, slope
+  rig.HoldObject(true);
+  rig.CommandGripper(255, 255, 255);
+  for (int i = 0; i < 300; ++i) rig.Step();
+  rig.HoldObject(false);
+  for (int i = 0; i < 300; ++i) rig.Step();
+  rig.CommandGripper(static_cast<uint8_t>(rig.gripper_status().g_po - 12), 0, 255);
+  for (int i = 0; i < 300; ++i) rig.Step();
+  rig.CommandToolRotation(10.0 * M_PI / 180.0);
+  for (auto _ : state) benchmark::DoNotOptimize(rig.Step());
+  state.counters["real_time_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SlipRigStep)->Args({0, 100})->Args({0, 50})->Args({1, 100})->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace slip
+
+BENCHMARK_MAIN();
