@@ -19,11 +19,13 @@ struct Dynamics {
   double mgd;      // [N m] m g d
   double inertia;  // [kg m^2] I_p
   double limit;    // [N m] contacts * tau_max
-  double viscous;  // [N m s/rad]
+  double viscous;     // [N m s/rad]
+  double saturation;  // [rad/s], 0 = linear
 
   // angular acceleration while slipping with sign s (smooth in theta, omega)
   double Alpha(double theta, double omega, double s) const {
-    return (mgd * std::sin(theta) - s * limit - viscous * omega) / inertia;
+    const double drag = saturation > 0.0 ? viscous * omega / (1.0 + std::abs(omega) / saturation) : viscous * omega;
+    return (mgd * std::sin(theta) - s * limit - drag) / inertia;
   }
 
   // regime at omega == 0: stick while the pads can hold gravity, else slip the way gravity pulls
@@ -66,6 +68,8 @@ void CheckParameters(const PivotParameters& p) {
   Require(std::isfinite(p.torsional_limit_per_contact) && p.torsional_limit_per_contact >= 0.0,
           "torsional_limit_per_contact must be >= 0 [N m]");
   Require(std::isfinite(p.viscous) && p.viscous >= 0.0, "viscous must be >= 0 [N m s/rad]");
+  Require(std::isfinite(p.viscous_saturation_speed) && p.viscous_saturation_speed >= 0.0,
+          "viscous_saturation_speed must be >= 0 [rad/s]");
   Require(p.contacts >= 0, "contacts must be >= 0");
   Require(std::isfinite(p.gravity) && p.gravity >= 0.0, "gravity must be >= 0 [m/s^2]");
 }
@@ -122,7 +126,7 @@ PivotTrajectory SimulatePivot(const PivotParameters& p, double theta0, double om
   Require(std::isfinite(theta0) && std::isfinite(omega0), "initial state must be finite");
 
   const Dynamics dyn{p.mass * p.gravity * p.com_distance, p.inertia_about_axis,
-                     p.contacts * p.torsional_limit_per_contact, p.viscous};
+                     p.contacts * p.torsional_limit_per_contact, p.viscous, p.viscous_saturation_speed};
 
   // uniform grid k * dt; the last sample lands exactly on duration
   long steps = static_cast<long>(std::ceil(duration / dt - 1e-9));

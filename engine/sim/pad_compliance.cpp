@@ -6,12 +6,17 @@
 namespace slip {
 double PadForce(const PadComplianceConfig& c, double compression) {
   if (compression <= 0.0) return 0.0;
-  return std::min(c.max_force, c.force_scale * std::expm1(compression / c.length_scale));
+  const double knee = c.knee_compression();
+  const double f = compression <= knee ? c.force_scale * std::expm1(compression / c.soft_length)
+                                       : c.knee_force * std::exp((compression - knee) / c.stiff_length);
+  return std::min(c.max_force, f);
 }
 
 double PadCompression(const PadComplianceConfig& c, double force) {
   if (force <= 0.0) return 0.0;
-  return c.length_scale * std::log1p(std::min(force, c.max_force) / c.force_scale);
+  const double f = std::min(force, c.max_force);
+  if (f <= c.knee_force) return c.soft_length * std::log1p(f / c.force_scale);
+  return c.knee_compression() + c.stiff_length * std::log(f / c.knee_force);
 }
 
 double SeriesCompression(const PadComplianceConfig& pad, const SurfaceComplianceConfig& surface, double force) {

@@ -1,17 +1,24 @@
 #pragma once
-// The compliance between the 2F-85's finger drive and the object's surface: the silicone pad,
-// stiffening exponentially as it compresses (F = F0 (exp(delta / delta0) - 1), foam-like), in
-// series with the object's own surface (a soft skin that saturates: delta = d_max (1 - exp(-F /
-// F1)); rigid objects: none). Each unit of opening (0.187 mm per finger) then lowers the force by
-// the same ratio (about 1.5x), so "full grasp, then open n units" goes gradually from the full
-// 235 N to a fraction of a newton over the paper's n = 0..15.
+// The compliance between the 2F-85's finger drive and the object's surface: the silicone pad
+// in series with the object's own surface (a soft skin that saturates: delta = d_max (1 -
+// exp(-F / F1)); rigid objects: none). The pad stiffens exponentially, softly up to a knee force
+// (F = F0 (exp(delta / d_soft) - 1): one unit of opening, 0.187 mm per finger, changes the force
+// by 1.3x, up to 1.4x near 1 N) and steeply beyond (F = F_knee exp((delta - d_knee) / d_stiff)). So "full grasp with
+// 235 N, then open n units" passes the knee within about 3 units and then lowers the force finely
+// (1.3x per unit) to a fraction of a newton by n = 15, as the paper's 0..15 unit openings need.
+
+#include <cmath>
 
 namespace slip {
 
 struct PadComplianceConfig {
-  double force_scale = 1.0;          // F0 [N]
-  double length_scale = 0.00046;     // delta0 [m]: 0.187 mm (one unit) multiplies the force by 1.5
+  double force_scale = 0.3;          // F0 [N]
+  double soft_length = 0.000713;     // d_soft [m]: 0.187 mm multiplies the force by 1.3
+  double knee_force = 8.0;           // F_knee [N]
+  double stiff_length = 0.000135;    // d_stiff [m]: 0.187 mm multiplies the force by 4
   double max_force = 400.0;          // the law is capped here (the pad bottoms out) [N]
+
+  double knee_compression() const { return soft_length * std::log1p(knee_force / force_scale); }  // [m]
 };
 
 struct SurfaceComplianceConfig {
@@ -19,7 +26,7 @@ struct SurfaceComplianceConfig {
   double force_scale = 10.0;         // F0 [N]
 };
 
-/// Pad alone: F(delta) = F0 (exp(delta / delta0) - 1), capped at max_force, 0 below [N].
+/// Pad alone [N]: the soft then stiff exponential law above, capped at max_force, 0 below.
 double PadForce(const PadComplianceConfig& pad, double compression);
 /// Its inverse [m].
 double PadCompression(const PadComplianceConfig& pad, double force);

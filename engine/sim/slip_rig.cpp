@@ -123,7 +123,8 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   // the pad frame hangs on the pad link, which carries the contact material
   const int pad_joint = gripper_model->ParentJointOf(pad_links_[0]);
   const int pad_link = pad_joint < 0 ? pad_links_[0] : gripper_model->joints[pad_joint].parent;
-  pivot_.friction = gripper_model->links[pad_link].material.lateral_friction * body.material.lateral_friction;
+  pad_friction_ = gripper_model->links[pad_link].material.lateral_friction;
+  pivot_.friction = pad_friction_ * body.material.lateral_friction;
   pivot_.patch_mean_radius = RectangleMeanRadius(patch_w, patch_l);
   pivot_.torsional_viscous = config_.torsional_viscous;
   pivot_.viscous_saturation_speed = config_.viscous_saturation_speed;
@@ -152,7 +153,9 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   X_WG.linear().col(2) = up;
   X_WG.linear().col(1) = up.cross(axis);
   X_WG.translation() = 0.5 * (X0.translation() + X1.translation());
-  object_body_ = world_->AddModel(object_, X_WG * object_->LinkPoseInRoot(object_grasp_link_).inverse());
+  Eigen::Isometry3d tilt = Eigen::Isometry3d::Identity();
+  tilt.linear() = Eigen::AngleAxisd(config_.object_tilt, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  object_body_ = world_->AddModel(object_, X_WG * tilt * object_->LinkPoseInRoot(object_grasp_link_).inverse());
   // close each finger onto the object's surface (found by ray casting, whatever the shape)
   double gap = kRayLength;
   for (const Eigen::Isometry3d& X : {X0, X1}) {
@@ -271,42 +274,30 @@ void SlipRig::DriveFingers() {
   world_->SetJointServo(gripper_body_, 0, c);
 }
 
-void SlipRig::ApplyViscousTorsion() {
-  // tau = -beta (N0 + N1) omega_rel about the grasp axis, integrated implicitly and applied as a
-  // velocity update before the step: a rotation about the grasp axis through the pads' midpoint.
-  // (An external torque would be wrong here: Bullet's multibody contact rows do not see external
-  // torques on rigid bodies, so the friction could not react to it.)
-  const double c = config_.torsional_viscous * (truth_.normal_force[0] + truth_.normal_force[1]);
-  if (c <= 0.0) return;
-  const Eigen::Vector3d axis = world_->LinkPose(gripper_body_, pad_links_[1]).linear().col(2);
-  const Eigen::Vector3d w = world_->LinkAngularVelocity(object_body_, object_->root);
-  const Eigen::Vector3d v = world_->LinkComLinearVelocity(object_body_, object_->root);
-  const double omega = (w - base_omega_).dot(axis);
-  // semi-implicit: the damping at the current speed, integrated implicitly
-  const double saturation = config_.viscous_saturation_speed > 0.0 ? 1.0 + std::abs(omega) / config_.viscous_saturation_speed : 1.0;
-  const double omega_new = omega / (1.0 + c / saturation * config_.world.dt / pivot_.inertia_about_axis);
-  const Eigen::Vector3d dw = (omega_new - omega) * axis;
-  const Eigen::Vector3d lever = world_->LinkGroupCom(object_body_, object_->root) - (X_W_base_prev_ * X_tool_pads_).translation();
-  world_->SetBodyVelocity(object_body_, v + dw.cross(lever), w + dw);
-}
-
-void SlipRig::ApplyLimitSurface() {
-  // coupled force/torque friction of a soft contact (ellipsoidal limit surface, Xydas & Kao 1999):
-  // the tangential load f already carried leaves tau_max sqrt(1 - (f / mu N)^2) for torsion
+void SlipRig::ApplyContactTorsion() {
+  // the torsional limit of each pad, as Bullet's spinning friction (tau = s_obj mu_pad N):
+  //  - Coulomb over the patch, mu N r_mean, plus the rubber's rate-dependent part,
+  //    beta N omega / (1 + |omega| / omega_c), with omega the slip speed of the last step;
+  //  - both shrunk by the tangential load the pad already carries (ellipsoidal limit surface,
+  //    Xydas & Kao 1999): sqrt(1 - (f / mu N)^2).
+  // Inside the solver's friction row the limit can slow the slip down to sticking but never
+  // reverse it, so it is stable at any force.
   double scale = 1.0;
-  for (int p = 0; p < 2; ++p) {
+  for (int p = 0; p < 2 && config_.limit_surface; ++p) {
     const double capacity = pivot_.friction * truth_.normal_force[p];
     const double used = capacity > 0.0 ? std::min(1.0, tangential_force_[p] / capacity) : 0.0;
     scale = std::min(scale, std::sqrt(1.0 - used * used));
   }
-  world_->SetSpinningFriction(object_body_, object_->root, spinning_friction_ * scale);
+  const double omega = std::abs(truth_.angular_velocity);
+  const double saturation = config_.viscous_saturation_speed > 0.0 ? 1.0 + omega / config_.viscous_saturation_speed : 1.0;
+  const double viscous = config_.torsional_viscous * omega / saturation;  // [m]: per newton of normal force
+  world_->SetSpinningFriction(object_body_, object_->root, (spinning_friction_ + viscous / pad_friction_) * scale);
 }
 
 StepStatus SlipRig::Step() {
   DriveArm();
   DriveFingers();
-  ApplyViscousTorsion();
-  ApplyLimitSurface();
+  ApplyContactTorsion();
   const StepStatus status = world_->Step();
   UpdateTactileAndTruth();
   return status;

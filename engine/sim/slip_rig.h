@@ -6,9 +6,10 @@
 //
 // Contact model (see README "Contact model"): each pad touches the object at one point on the
 // grasp axis (the pad's collision shape is a sphere whose apex is the pad centre), so Bullet's
-// manifold adds no torsion of its own; the torsional friction of the contact patch is Coulomb
-// (Bullet spinning friction = mu * r_mean of the object's patch, a uniform rectangle) plus a
-// viscous part proportional to the normal force (rubber pads), applied semi-implicitly.
+// manifold adds no torsion of its own; the torsional friction of the contact patch is solved
+// by Bullet's spinning-friction row with a limit per pad of mu N r_mean (the object's patch, a
+// uniform rectangle; coupled to the tangential load by an elliptic limit surface) plus a
+// rate-dependent rubber part beta N omega / (1 + |omega| / omega_c).
 
 #include <Eigen/Geometry>
 #include <array>
@@ -32,15 +33,17 @@ struct SlipRigConfig {
   std::string gripper_urdf;                // default: assets/robots/robotiq_2f85_tactile/...
   std::string object_urdf;                 // required
   Eigen::Vector3d tool_position{0.45, 0.11, 0.35};  // tool0 in the arm base frame at the start [m]
+  double object_tilt = 0.0;                // the object starts turned this far from upright in the grasp [rad]
+  bool limit_surface = true;               // couple torsion to the tangential load (off: independent limits)
   double control_rate_hz = 125.0;          // UR CB3 cycle
   RobotiqGripperConfig gripper;
   PadComplianceConfig pad;
   SurfaceComplianceConfig soft_surface{0.0004, 10.0};  // deformable objects' skin (rigid ones: none)
   // viscous torsion of the rubber pads, per pad: tau = beta N omega / (1 + |omega| / omega_c)
   // (rate-dependent rubber friction that saturates with sliding speed)
-  double torsional_viscous = 0.35;         // beta [m s/rad]; with omega_c calibrated so the training
-                                           // objects turn 180 deg in 3.9 / 3.6 s (paper: about 4 s)
-  double viscous_saturation_speed = 0.045; // omega_c [rad/s]
+  double torsional_viscous = 0.17;         // beta [m s/rad]; with omega_c calibrated so the training
+                                           // objects turn 180 deg in 6.4 / 2.6 s (mean 4.5 s; paper: about 4 s)
+  double viscous_saturation_speed = 0.12;  // omega_c [rad/s]
   TactileSettings tactile;
   AccelerometerLabelConfig label;
   uint64_t seed = 1;
@@ -102,8 +105,7 @@ class SlipRig {
  private:
   void DriveArm();
   void DriveFingers();
-  void ApplyViscousTorsion();
-  void ApplyLimitSurface();
+  void ApplyContactTorsion();
   void UpdateTactileAndTruth();
   Eigen::Isometry3d GraspFrameInWorld() const;
 
@@ -142,6 +144,7 @@ class SlipRig {
   bool held_ = false;
   SurfaceComplianceConfig surface_;        // the object's skin in series with the pads
   double spinning_friction_ = 0.0;         // the object's patch torsion length, uncoupled [m]
+  double pad_friction_ = 1.0;              // the pads' Coulomb coefficient [-]
   std::array<double, 2> tangential_force_{};  // friction force each pad carries [N]
 };
 

@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -245,19 +246,22 @@ void World::SetBodyGravity(int body, const Eigen::Vector3d& gravity) {
 
 void World::SetSpinningFriction(int body, int link, double spinning) {
   BulletBody& b = impl_->body(body);
-  if (b.rigid) {
-    b.rigid->setSpinningFriction(spinning);
-    return;
+  btCollisionObject* object = b.rigid ? static_cast<btCollisionObject*>(b.rigid.get())
+                                      : b.colliders.at(b.link_group.at(link)).get();
+  if (object == nullptr) return;
+  object->setSpinningFriction(spinning);
+  // persistent contact points keep the combined value from when they were made (and friction
+  // anchors keep old points): refresh it, combined as Bullet does (s0 mu1 + s1 mu0)
+  btDispatcher* dispatcher = impl_->world.getDispatcher();
+  for (int i = 0; i < dispatcher->getNumManifolds(); ++i) {
+    btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(i);
+    const btCollisionObject* o0 = manifold->getBody0();
+    const btCollisionObject* o1 = manifold->getBody1();
+    if (o0 != object && o1 != object) continue;
+    const double combined = o0->getSpinningFriction() * o1->getFriction() + o1->getSpinningFriction() * o0->getFriction();
+    for (int p = 0; p < manifold->getNumContacts(); ++p)
+      manifold->getContactPoint(p).m_combinedSpinningFriction = std::clamp(combined, -10.0, 10.0);
   }
-  const auto& collider = b.colliders.at(b.link_group.at(link));
-  if (collider) collider->setSpinningFriction(spinning);
-}
-
-void World::SetBodyVelocity(int body, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W) {
-  BulletBody& b = impl_->body(body);
-  if (!b.rigid) throw std::invalid_argument("World::SetBodyVelocity: '" + b.model->name + "' is articulated");
-  b.rigid->setLinearVelocity(ToBt(v_W));
-  b.rigid->setAngularVelocity(ToBt(w_W));
 }
 
 namespace {

@@ -97,9 +97,6 @@ class World {
   void SetBodyGravity(int body, const Eigen::Vector3d& gravity);
   /// Sets the spinning (torsional) friction length of the collider of `link`'s group [m].
   void SetSpinningFriction(int body, int link, double spinning);
-  /// Sets a free body's COM velocity [m/s] and angular velocity [rad/s] (world frame). For
-  /// implicit force laws applied as velocity updates before a step.
-  void SetBodyVelocity(int body, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W);
   /// Casts rays from[i] -> from[i] + length * direction against one body only and writes each
   /// hit distance [m] (or +inf) into distances[i]; no allocation.
   void RayDistances(int body, const Eigen::Vector3d* from, int count, const Eigen::Vector3d& direction,

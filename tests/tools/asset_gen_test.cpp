@@ -226,8 +226,8 @@ TEST(AssetGenTest, GripperPadFramesFaceEachOther) {
   for (double q : {0.0, 0.0425}) {
     const Eigen::Isometry3d X0 = PoseInRoot(g, "pad_0", {{"finger_joint", q}});
     const Eigen::Isometry3d X1 = PoseInRoot(g, "pad_1", {{"finger_joint", q}});
-    EXPECT_TRUE(X0.translation().isApprox(Eigen::Vector3d(0, 0.0425 - q, 0.13), 1e-12));
-    EXPECT_TRUE(X1.translation().isApprox(Eigen::Vector3d(0, -0.0425 + q, 0.13), 1e-12));
+    EXPECT_TRUE(X0.translation().isApprox(Eigen::Vector3d(0, 0.0425 - q, 0.145), 1e-12));
+    EXPECT_TRUE(X1.translation().isApprox(Eigen::Vector3d(0, -0.0425 + q, 0.145), 1e-12));
     EXPECT_TRUE(X0.linear().col(2).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12));
     EXPECT_TRUE(X1.linear().col(2).isApprox(Eigen::Vector3d(0, 1, 0), 1e-12));
     EXPECT_TRUE(X0.linear().col(1).isApprox(Eigen::Vector3d(0, 0, 1), 1e-12));
@@ -257,16 +257,17 @@ TEST(AssetGenTest, ObjectsMatchTableOne) {
     ASSERT_EQ(files.count(stem + ids[i] + ".urdf"), 1u);
     ASSERT_EQ(files.count(stem + ids[i] + ".contact.yaml"), 1u);
 
-    // the collision hull reaches exactly the surface radius along the grasp axis (x): a flat face
-    // centred on +x (the generator checks that the grasp sits on the widest radius)
+    // the collision hull reaches exactly the half width at the grasp along the grasp axis (x):
+    // the surface radius for the lathe objects, 30 mm for the Training A prism (whose faces are
+    // curved with the 46 mm surface radius: a 92 mm cylinder would not fit the 85 mm stroke)
     const TriangleMesh hull = ReadBinaryStl(files.at(stem + "meshes/" + ids[i] + "_collision.stl"));
     EXPECT_TRUE(IsClosed(hull));
     double max_x = 0.0;
     for (const Eigen::Vector3d& v : hull.vertices) max_x = std::max(max_x, v.x());
-    EXPECT_NEAR(max_x, o.surface_radius, 1e-6) << ids[i];
+    EXPECT_NEAR(max_x, i == 0 ? 0.030 : o.surface_radius, 1e-6) << ids[i];
     EXPECT_GT(ComputeMassProperties(hull).volume, 0.0);
   }
-  EXPECT_NEAR(objects[0].com_distance, 0.08, 1e-9);
+  EXPECT_NEAR(objects[0].com_distance, 0.085, 1e-9);
 }
 
 TEST(AssetGenTest, VisualMeshesFaceOutwardAndObjectsSitOnTheirCom) {

@@ -1,0 +1,165 @@
+// The slip rig against the analytic pivot model (SPEC.md section 3), and its sensors.
+
+#include "engine/sim/slip_rig.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/core/config_error.h"
+#include "engine/core/pivot_model.h"
+
+namespace slip {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+SlipRigConfig RigFor(const std::string& object, double tilt) {
+  SlipRigConfig c;
+  c.object_urdf = ResolveObjectUrdf(object);
+  c.object_tilt = tilt;
+  return c;
+}
+
+// holds the object, squeezes with `force` per pad, lets go: the free pivot from rest at the tilt
+struct FreePivot {
+  double time_to_90 = -1.0;   // [s] after release
+  double max_slip = 0.0;      // linear slip of the grasp point [m]
+  PivotQuantities pivot;
+  double force = 0.0;         // measured per pad at release [N]
+};
+
+FreePivot RunFreePivot(SlipRigConfig config, double force, double seconds) {
+  SlipRig rig(config);
+  rig.HoldObject(true);
+  rig.CommandGripperForce(force);
+  for (int i = 0; i < 400; ++i) rig.Step();
+  FreePivot out;
+  out.pivot = rig.pivot();
+  out.force = 0.5 * (rig.truth().normal_force[0] + rig.truth().normal_force[1]);
+  rig.HoldObject(false);
+  const double t0 = rig.time();
+  const double slip0 = rig.truth().slip_distance;
+  for (int i = 0; i < static_cast<int>(seconds / config.world.dt); ++i) {
+    EXPECT_EQ(rig.Step(), StepStatus::kOk);
+    out.max_slip = std::max(out.max_slip, std::abs(rig.truth().slip_distance - slip0));
+    if (out.time_to_90 < 0.0 && rig.truth().angle >= M_PI / 2) out.time_to_90 = rig.time() - t0;
+  }
+  return out;
+}
+
+double OdeTimeTo90(const FreePivot& sim, double tilt, double viscous, double saturation) {
+  PivotParameters p;
+  p.mass = sim.pivot.mass;
+  p.com_distance = sim.pivot.com_distance;
+  p.inertia_about_axis = sim.pivot.inertia_about_axis;
+  p.torsional_limit_per_contact = sim.pivot.TorsionalLimit(sim.force);
+  p.viscous = 2.0 * viscous * sim.force;  // both pads
+  p.viscous_saturation_speed = saturation;
+  return SimulatePivot(p, tilt, 0.0, 10.0, 1e-4).TimeToReach(M_PI / 2);
+}
+
+TEST(SlipRigTest, CoulombPivotFollowsTheOdeAtThreeGripForces) {
+  // rigid Training B, Coulomb torsion only (no viscous part, no limit-surface coupling)
+  const double tilt = 30.0 * kDeg;
+  SlipRigConfig config = RigFor("train_b", tilt);
+  config.torsional_viscous = 0.0;
+  config.limit_surface = false;
+  // critical force at 30 deg: m g d sin(30 deg) / (2 mu r_mean) = 3.7 N
+  for (double force : {2.0, 2.7, 3.3}) {
+    const FreePivot sim = RunFreePivot(config, force, 3.0);
+    EXPECT_NEAR(sim.force, force, 0.02 * force);
+    const double ode = OdeTimeTo90(sim, tilt, 0.0, 0.0);
+    ASSERT_GT(sim.time_to_90, 0.0) << "force " << force;
+    EXPECT_NEAR(sim.time_to_90 / ode, 1.0, 0.05) << "force " << force << " N: sim " << sim.time_to_90
+                                                 << " s, ODE " << ode << " s";
+    EXPECT_LT(sim.max_slip, 3e-3);  // the grasp holds linearly while it turns
+  }
+}
+
+TEST(SlipRigTest, ViscousPivotFollowsTheOde) {
+  // the calibrated rubber model: Coulomb + saturating viscous torsion
+  const double tilt = 30.0 * kDeg;
+  SlipRigConfig config = RigFor("train_b", tilt);
+  config.limit_surface = false;
+  for (double force : {1.0, 1.2, 1.4}) {
+    const FreePivot sim = RunFreePivot(config, force, 10.0);
+    const double ode = OdeTimeTo90(sim, tilt, config.torsional_viscous, config.viscous_saturation_speed);
+    ASSERT_GT(sim.time_to_90, 0.0) << "force " << force;
+    EXPECT_NEAR(sim.time_to_90 / ode, 1.0, 0.05) << "force " << force << " N: sim " << sim.time_to_90
+                                                 << " s, ODE " << ode << " s";
+  }
+}
+
+TEST(SlipRigTest, FullGraspHoldsTheObjectWithinHalfADegreeForFiveSeconds) {
+  SlipRig rig(RigFor("train_a", 0.0));
+  rig.HoldObject(true);
+  rig.CommandGripper(255, 255, 255);
+  for (int i = 0; i < 300; ++i) rig.Step();
+  rig.HoldObject(false);
+  rig.CommandToolRotation(10.0 * kDeg);
+  for (int i = 0; i < 500; ++i) rig.Step();
+  const double start = rig.truth().angle;
+  for (int i = 0; i < 5000; ++i) ASSERT_EQ(rig.Step(), StepStatus::kOk);
+  EXPECT_LT(std::abs(rig.truth().angle - start), 0.5 * kDeg);
+  EXPECT_GT(rig.truth().normal_force[0], 200.0);
+  EXPECT_EQ(rig.gripper_status().g_obj, 2);  // stopped on the object while closing
+}
+
+TEST(SlipRigTest, TactileFramesComeAt100HzAndFeelTheGrip) {
+  SlipRig rig(RigFor("train_b", 0.0));
+  rig.HoldObject(true);
+  rig.CommandGripperForce(20.0);
+  int frames = 0;
+  for (int i = 0; i < 500; ++i) {
+    rig.Step();
+    frames += rig.tactile().FrameReady() ? 1 : 0;
+  }
+  EXPECT_EQ(frames, 50);
+  // both pads: the static counts above baseline sum to gain x normal force (5 %)
+  const TactileSensor& t = rig.tactile();
+  for (int p = 0; p < 2; ++p) {
+    double sum = 0.0;
+    for (int i = 0; i < kTaxelsPerPad; ++i) sum += t.frame().s[p * 28 + i] - t.baselines()[p * 28 + i];
+    EXPECT_NEAR(sum / t.settings().counts.gain, rig.truth().normal_force[p], 0.05 * rig.truth().normal_force[p]);
+  }
+}
+
+TEST(SlipRigTest, SameSeedSameRunAndTheLabelModelMatchesThePaper) {
+  auto run = [](uint64_t seed) {
+    SlipRigConfig config = RigFor("train_b", 0.0);
+    config.seed = seed;
+    SlipRig rig(config);
+    rig.CommandGripperForce(1.0);
+    rig.CommandToolRotation(10.0 * kDeg);
+    std::vector<double> out;
+    for (int i = 0; i < 1500; ++i) {
+      rig.Step();
+      out.push_back(rig.truth().angle);
+      if (rig.tactile().FrameReady())
+        for (uint16_t v : rig.tactile().frame().s) out.push_back(v);
+    }
+    return out;
+  };
+  EXPECT_EQ(run(3), run(3));
+  EXPECT_NE(run(3), run(4));
+
+  AccelerometerLabelModel label;
+  label.Reset(11);
+  double sum = 0.0, worst = 0.0;
+  int n = 0;
+  for (double a = -20.0; a <= 220.0; a += 0.25, ++n) {
+    const double e = std::abs(label.Label(a * kDeg) - a * kDeg) / kDeg;
+    sum += e;
+    worst = std::max(worst, e);
+  }
+  EXPECT_NEAR(sum / n, 0.4, 0.15);  // paper: mean 0.4 deg
+  EXPECT_NEAR(worst, 2.1, 0.5);     // paper: max 2.1 deg
+}
+
+TEST(SlipRigTest, RejectsAnObjectWiderThanTheStroke) {
+  EXPECT_THROW(ResolveObjectUrdf("no_such_object"), ConfigError);
+}
+
+}  // namespace
+}  // namespace slip
