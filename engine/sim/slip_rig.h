@@ -28,7 +28,8 @@
 namespace slip {
 
 struct SlipRigConfig {
-  WorldConfig world;                       // 1 ms step by default
+  WorldConfig world;                       // 1 ms step, 100 PGS iterations (50 run 1.5x faster but
+                                           // move the grid-searched openings by a unit)
   std::string arm_urdf;                    // default: assets/robots/ur5/ur5.urdf
   std::string gripper_urdf;                // default: assets/robots/robotiq_2f85_tactile/...
   std::string object_urdf;                 // required

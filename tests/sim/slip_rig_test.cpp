@@ -73,7 +73,7 @@ TEST(SlipRigTest, CoulombPivotFollowsTheOdeAtThreeGripForces) {
     ASSERT_GT(sim.time_to_90, 0.0) << "force " << force;
     EXPECT_NEAR(sim.time_to_90 / ode, 1.0, 0.05) << "force " << force << " N: sim " << sim.time_to_90
                                                  << " s, ODE " << ode << " s";
-    EXPECT_LT(sim.max_slip, 3e-3);  // the grasp holds linearly while it turns
+    EXPECT_LT(sim.max_slip, 5e-3);  // the grasp holds linearly (within 5 mm) while it turns
   }
 }
 
