@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(tactile)
 add_subdirectory(sim)
 add_subdirectory(scenario)

@@ -4,4 +4,4 @@ add_library(slip_scenario
   scene_run.cpp
   slip_procedure.cpp
 )
-target_link_libraries(slip_scenario PUBLIC slip_sim slip_core PRIVATE yaml-cpp)
+target_link_libraries(slip_scenario PUBLIC slip_sim slip_core PRIVATE slip_config yaml-cpp)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "engine/config/yaml_document.h"
 #include "engine/core/config_error.h"
 #include "engine/scenario/scene_config.h"
 
@@ -137,16 +138,8 @@ std::optional<std::string> ResolveScenePath(const std::string& path, const std::
 }
 
 SceneConfig LoadScene(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    ThrowConfigError({file, 0, "", ""}, "scene file not found", "check the path");
-  } catch (const YAML::Exception& e) {
-    ThrowConfigError({file, e.mark.line + 1, "", ""}, "malformed YAML: " + e.msg, "check indentation and syntax");
-  }
+  const YAML::Node root = LoadYamlMap(file, "scene file", "see scenes/README.md");
   SceneReader r(file);
-  if (!root.IsMap()) ThrowConfigError({file, 0, "", ""}, "a scene is a YAML map", "see scenes/README.md");
   r.Keys(root, "scene", {"format", "name", "description", "seed", "duration_s", "world", "arm", "gripper", "objects"});
   const std::string format = r.Text(root, "format", "");
   if (format != kFormat) r.Fail(root["format"], "format", "unsupported format '" + format + "'", std::string("expected ") + kFormat);

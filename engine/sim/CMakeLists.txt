@@ -18,4 +18,4 @@ add_library(slip_sim
 )
 target_link_libraries(slip_sim
   PUBLIC slip_core slip_tactile Eigen3::Eigen
-  PRIVATE slip_bullet PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp spdlog::spdlog)
+  PRIVATE slip_config slip_bullet PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp spdlog::spdlog)

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "engine/config/yaml_document.h"
 #include "engine/core/config_error.h"
 
 namespace slip {
@@ -108,16 +109,7 @@ std::string ContactSidecarPath(const std::string& urdf_file) {
 }
 
 ContactSidecar LoadContactSidecar(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    ThrowConfigError({file, 0, "", ""}, "cannot open contact sidecar", "check the path");
-  } catch (const YAML::Exception& e) {
-    ThrowConfigError({file, e.mark.line + 1, "", ""}, "malformed YAML: " + e.msg,
-                     "check indentation and syntax");
-  }
-  if (!root.IsMap()) ThrowConfigError({file, 0, "", ""}, "not a YAML map", "see assets/README.md");
+  const YAML::Node root = LoadYamlMap(file, "contact sidecar", "see assets/README.md");
   RejectUnknownKeys(file, root, {"format", "links", "object"});
   const std::string format = ReadString(file, root, "format", "");
   if (format != kFormat)

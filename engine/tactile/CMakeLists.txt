@@ -10,4 +10,4 @@ add_library(slip_tactile
   taxel_forces.cpp
   taxel_layout.cpp
 )
-target_link_libraries(slip_tactile PUBLIC slip_core Eigen3::Eigen slip_options PRIVATE yaml-cpp)
+target_link_libraries(slip_tactile PUBLIC slip_core Eigen3::Eigen slip_options PRIVATE slip_config yaml-cpp)

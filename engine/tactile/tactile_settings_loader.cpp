@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "engine/config/yaml_document.h"
 #include "engine/core/config_error.h"
 
 namespace slip {
@@ -208,16 +209,8 @@ void ReadTiming(const TactileFileReader& r, const YAML::Node& n, TactileSettings
 }  // namespace
 
 TactileSettings LoadTactileSettings(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    ThrowConfigError({file, 0, "", ""}, "sensor file not found", "check the path");
-  } catch (const YAML::Exception& e) {
-    ThrowConfigError({file, e.mark.line + 1, "", ""}, "malformed YAML: " + e.msg, "check indentation and syntax");
-  }
+  const YAML::Node root = LoadYamlMap(file, "sensor file", kSchemaHint);
   const TactileFileReader r(file);
-  if (!root.IsMap()) ThrowConfigError({file, 0, "", ""}, "a sensor file is a YAML map", kSchemaHint);
   r.CheckMap(root, "sensor", {"format", "name", "description", "layout", "elastomer", "static", "dynamic", "timing"});
   const YAML::Node format = r.Required(root, "sensor", "format");
   if (!format.IsScalar() || format.Scalar() != kFormat)
