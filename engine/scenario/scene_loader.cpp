@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <set>
 
 #include "engine/config/yaml_document.h"
+#include "engine/config/yaml_reader.h"
 #include "engine/core/config_error.h"
 #include "engine/scenario/scene_config.h"
 
@@ -14,103 +14,39 @@ namespace {
 constexpr const char* kFormat = "slipsim-scene-1";
 constexpr double kDegToRad = M_PI / 180.0;
 
-class SceneReader {
+// the scene's own readers on top of the shared YAML reader
+class SceneReader : public YamlReader {
  public:
-  explicit SceneReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key, const std::string& problem,
-                         const std::string& hint) const {
-    ThrowConfigError({file_, node.IsDefined() ? node.Mark().line + 1 : 0, "key", key}, problem, hint);
-  }
-
-  void Keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) const {
-    if (!map.IsMap()) Fail(map, where, "expected a map", "see scenes/README.md");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Fail(kv.first, key, "unknown key in '" + where + "'", "expected one of " + list);
-      }
-    }
-  }
+  explicit SceneReader(std::string file) : YamlReader(std::move(file), "see scenes/README.md") {}
+  using YamlReader::Number;
 
   double Number(const YAML::Node& map, const std::string& key, double fallback, double lo, double hi) const {
-    const YAML::Node n = map[key];
-    if (!n) return fallback;
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(n, key, "not a number", "give a plain decimal number");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi)
-      Fail(n, key, "value " + n.as<std::string>() + " out of range",
-           "must lie in [" + Trim(lo) + ", " + Trim(hi) + "]");
-    return v;
+    return Number(map, key, fallback, Range{lo, hi});
   }
 
-  std::vector<double> Numbers(const YAML::Node& map, const std::string& key, size_t count) const {
+  // an optional list of `count` numbers (0 = any length); empty when the key is absent
+  std::vector<double> OptionalNumbers(const YAML::Node& map, const std::string& key, size_t count) const {
     const YAML::Node n = map[key];
     if (!n) return {};
-    if (!n.IsSequence() || (count > 0 && n.size() != count))
-      Fail(n, key, "expected a list of " + std::to_string(count) + " numbers", "e.g. [0, 0, 0]");
-    std::vector<double> out;
-    for (const auto& item : n) {
-      try {
-        out.push_back(item.as<double>());
-      } catch (const YAML::Exception&) {
-        Fail(item, key, "not a number in the list", "give plain decimal numbers");
-      }
-      if (!std::isfinite(out.back())) Fail(item, key, "non-finite number", "give finite numbers");
-    }
-    return out;
-  }
-
-  bool Bool(const YAML::Node& map, const std::string& key, bool fallback) const {
-    const YAML::Node n = map[key];
-    if (!n) return fallback;
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      Fail(n, key, "not a boolean", "use true or false");
-    }
-  }
-
-  std::string Text(const YAML::Node& map, const std::string& key, const std::string& fallback) const {
-    const YAML::Node n = map[key];
-    if (!n) return fallback;
-    if (!n.IsScalar()) Fail(n, key, "expected text", "give a plain string");
-    return n.as<std::string>();
+    return Numbers(n, key, count > 0 ? count : (n.IsSequence() ? n.size() : 1), Range{}, "[0, 0, 0]");
   }
 
   std::string Path(const YAML::Node& map, const std::string& key) const {
     const YAML::Node n = map[key];
     if (!n || !n.IsScalar()) Fail(n.IsDefined() ? n : map, key, "missing file path", "give a path to a URDF");
-    const std::string raw = n.as<std::string>();
-    const auto resolved = ResolveScenePath(raw, file_);
+    const std::string raw = n.Scalar();
+    const auto resolved = ResolveScenePath(raw, file());
     if (!resolved) Fail(n, key, "file '" + raw + "' not found", "paths are relative to the scene or the repository");
     return *resolved;
   }
-
-  const std::string& file() const { return file_; }
-
- private:
-  static std::string Trim(double v) {
-    std::string s = std::to_string(v);
-    s.erase(s.find_last_not_of('0') + 1);
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
-  }
-  std::string file_;
 };
 
 WorldConfig ReadWorld(const SceneReader& r, const YAML::Node& n, bool& ground) {
   WorldConfig w;
-  r.Keys(n, "world", {"dt_ms", "solver_iterations", "gravity_m_per_s2", "collision_margin_mm", "ground"});
+  r.CheckMap(n, "world", {"dt_ms", "solver_iterations", "gravity_m_per_s2", "collision_margin_mm", "ground"});
   w.dt = r.Number(n, "dt_ms", w.dt * 1e3, 0.01, 10.0) * 1e-3;
   w.solver_iterations = static_cast<int>(r.Number(n, "solver_iterations", w.solver_iterations, 1, 10000));
-  const auto g = r.Numbers(n, "gravity_m_per_s2", 3);
+  const auto g = r.OptionalNumbers(n, "gravity_m_per_s2", 3);
   if (!g.empty()) w.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
   w.collision_margin = r.Number(n, "collision_margin_mm", w.collision_margin * 1e3, 0.01, 10.0) * 1e-3;
   ground = r.Bool(n, "ground", ground);
@@ -140,7 +76,7 @@ std::optional<std::string> ResolveScenePath(const std::string& path, const std::
 SceneConfig LoadScene(const std::string& file) {
   const YAML::Node root = LoadYamlMap(file, "scene file", "see scenes/README.md");
   SceneReader r(file);
-  r.Keys(root, "scene", {"format", "name", "description", "seed", "duration_s", "world", "arm", "gripper", "objects"});
+  r.CheckMap(root, "scene", {"format", "name", "description", "seed", "duration_s", "world", "arm", "gripper", "objects"});
   const std::string format = r.Text(root, "format", "");
   if (format != kFormat) r.Fail(root["format"], "format", "unsupported format '" + format + "'", std::string("expected ") + kFormat);
 
@@ -153,15 +89,15 @@ SceneConfig LoadScene(const std::string& file) {
   if (root["world"]) s.world = ReadWorld(r, root["world"], s.ground);
 
   if (const YAML::Node a = root["arm"]) {
-    r.Keys(a, "arm", {"urdf", "base_xyz_m", "base_yaw_deg", "initial_joints_deg", "control_rate_hz",
+    r.CheckMap(a, "arm", {"urdf", "base_xyz_m", "base_yaw_deg", "initial_joints_deg", "control_rate_hz",
                       "acceleration_limit_deg_per_s2", "target_joints_deg"});
     ArmConfig arm;
     arm.urdf = r.Path(a, "urdf");
-    const auto xyz = r.Numbers(a, "base_xyz_m", 3);
+    const auto xyz = r.OptionalNumbers(a, "base_xyz_m", 3);
     if (!xyz.empty()) arm.base_xyz = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
     arm.base_yaw = r.Number(a, "base_yaw_deg", 0.0, -360.0, 360.0) * kDegToRad;
-    arm.initial_joints = Degrees(r.Numbers(a, "initial_joints_deg", 0));
-    arm.target_joints = Degrees(r.Numbers(a, "target_joints_deg", 0));
+    arm.initial_joints = Degrees(r.OptionalNumbers(a, "initial_joints_deg", 0));
+    arm.target_joints = Degrees(r.OptionalNumbers(a, "target_joints_deg", 0));
     arm.control_rate_hz = r.Number(a, "control_rate_hz", arm.control_rate_hz, 1.0, 1000.0);
     arm.acceleration_limit = r.Number(a, "acceleration_limit_deg_per_s2", arm.acceleration_limit / kDegToRad, 1.0,
                                       1e5) * kDegToRad;
@@ -173,7 +109,7 @@ SceneConfig LoadScene(const std::string& file) {
     s.arm = arm;
   }
   if (const YAML::Node g = root["gripper"]) {
-    r.Keys(g, "gripper", {"urdf", "mount_link", "grip_force_n"});
+    r.CheckMap(g, "gripper", {"urdf", "mount_link", "grip_force_n"});
     GripperConfig grip;
     grip.urdf = r.Path(g, "urdf");
     grip.mount_link = r.Text(g, "mount_link", grip.mount_link);
@@ -184,11 +120,11 @@ SceneConfig LoadScene(const std::string& file) {
   if (const YAML::Node objects = root["objects"]) {
     if (!objects.IsSequence()) r.Fail(objects, "objects", "expected a list", "- urdf: ...");
     for (const auto& o : objects) {
-      r.Keys(o, "objects", {"urdf", "in_grasp", "xyz_m"});
+      r.CheckMap(o, "objects", {"urdf", "in_grasp", "xyz_m"});
       ObjectConfig obj;
       obj.urdf = r.Path(o, "urdf");
       obj.in_grasp = r.Bool(o, "in_grasp", true);
-      const auto xyz = r.Numbers(o, "xyz_m", 3);
+      const auto xyz = r.OptionalNumbers(o, "xyz_m", 3);
       if (!xyz.empty()) obj.xyz = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
       if (obj.in_grasp && !s.gripper) r.Fail(o, "in_grasp", "in_grasp needs a gripper", "add a 'gripper' section");
       s.objects.push_back(obj);

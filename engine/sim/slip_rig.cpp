@@ -196,7 +196,6 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   const Eigen::Vector3d long_axis_O = object_->LinkPoseInRoot(object_grasp_link_).linear().col(2);
   angle_sensor_.Reset(X_WB.linear().transpose() * axis, X_WB.linear().transpose() * up, long_axis_O,
                       X_WB.inverse() * X_WO);
-  X_pads0_grasp_ = X_WG;
   for (int p = 0; p < 2; ++p) {
     for (int i = 0; i < kTaxelsPerPad; ++i) {
       const Eigen::Vector2d c = config_.tactile.layout.centre[i];
@@ -220,7 +219,6 @@ void SlipRig::CommandGripperForce(double newtons_per_finger) { gripper_.CommandF
 void SlipRig::CommandToolRotation(double angle) { tool_rotation_target_ = angle; }
 
 void SlipRig::HoldObject(bool held) {
-  held_ = held;
   world_->SetBodyGravity(object_body_, held ? Eigen::Vector3d::Zero() : config_.world.gravity);
 }
 

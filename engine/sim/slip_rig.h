@@ -141,8 +141,6 @@ class SlipRig {
   double next_gap_time_ = 0.0;             // [s]
   std::array<Eigen::Vector3d, kTaxelsPerPad> taxel_points_[2];
   PadContactInput pad_input_[2];
-  Eigen::Isometry3d X_pads0_grasp_ = Eigen::Isometry3d::Identity();  // for slip distance
-  bool held_ = false;
   SurfaceComplianceConfig surface_;        // the object's skin in series with the pads
   double spinning_friction_ = 0.0;         // the object's patch torsion length, uncoupled [m]
   double pad_friction_ = 1.0;              // the pads' Coulomb coefficient [-]

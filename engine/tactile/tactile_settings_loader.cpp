@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/config/yaml_document.h"
+#include "engine/config/yaml_reader.h"
 #include "engine/core/config_error.h"
 
 namespace slip {
@@ -17,106 +18,10 @@ namespace {
 
 constexpr const char* kFormat = "slipsim-tactile-1";
 constexpr const char* kSchemaHint = "see assets/sensors/robotiq_tactile_4x7.yaml";
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string Num(double v) {
-  std::ostringstream out;
-  out.precision(12);
-  out << v;
-  return out.str();
-}
-
-// allowed interval of a number; open_lo means "> lo" instead of ">= lo"
-struct Range {
-  double lo = -kInf;
-  double hi = kInf;
-  bool open_lo = false;
-
-  bool Contains(double v) const { return (open_lo ? v > lo : v >= lo) && v <= hi; }
-  std::string Text() const {
-    if (hi == kInf) return std::string(open_lo ? "must be > " : "must be >= ") + Num(lo);
-    return std::string("must lie in ") + (open_lo ? "(" : "[") + Num(lo) + ", " + Num(hi) + "]";
-  }
-};
-
-constexpr Range kPositive{0.0, kInf, true};
-constexpr Range kNonNegative{0.0, kInf, false};
-
-class TactileFileReader {
+class TactileFileReader : public YamlReader {
  public:
-  explicit TactileFileReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& key, const std::string& problem,
-                         const std::string& hint) const {
-    ThrowConfigError({file_, at.IsDefined() ? at.Mark().line + 1 : 0, "key", key}, problem, hint);
-  }
-
-  // a section: its map, checked for unknown keys
-  void CheckMap(const YAML::Node& map, const std::string& section, std::initializer_list<const char*> keys) const {
-    if (!map.IsMap()) Fail(map, section, "expected a map", kSchemaHint);
-    for (const auto& kv : map) {
-      const std::string key = kv.first.Scalar();
-      bool known = false;
-      for (const char* k : keys) known = known || key == k;
-      if (known) continue;
-      std::vector<std::string> sorted(keys.begin(), keys.end());
-      std::sort(sorted.begin(), sorted.end());
-      std::string list;
-      for (const auto& k : sorted) list += (list.empty() ? "" : ", ") + k;
-      Fail(kv.first, key, "unknown key in '" + section + "'", "expected one of " + list);
-    }
-  }
-
-  // the node of a key that must be present; a missing key points at its section
-  YAML::Node Required(const YAML::Node& map, const std::string& section, const std::string& key) const {
-    const YAML::Node n = map[key];
-    if (!n) Fail(map, key, "missing in '" + section + "'", kSchemaHint);
-    return n;
-  }
-
-  double Number(const YAML::Node& n, const std::string& key, Range range) const {
-    double v = 0.0;
-    if (!n.IsScalar()) Fail(n, key, "not a number", "give a plain decimal number");
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(n, key, "not a number", "give a plain decimal number");
-    }
-    if (!std::isfinite(v) || !range.Contains(v)) Fail(n, key, "value " + n.Scalar() + " out of range", range.Text());
-    return v;
-  }
-
-  // an optional number: the fallback when the key is absent
-  double Number(const YAML::Node& map, const std::string& key, double fallback, Range range) const {
-    const YAML::Node n = map[key];
-    return n ? Number(n, key, range) : fallback;
-  }
-
-  int Integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
-    int v = 0;
-    if (!n.IsScalar()) Fail(n, key, "not an integer", "give a whole number");
-    try {
-      v = n.as<int>();
-    } catch (const YAML::Exception&) {
-      Fail(n, key, "not an integer", "give a whole number");
-    }
-    if (v < lo || v > hi) Fail(n, key, "value " + n.Scalar() + " out of range", Range{1.0 * lo, 1.0 * hi}.Text());
-    return v;
-  }
-
-  std::vector<double> Numbers(const YAML::Node& n, const std::string& key, size_t count, Range range,
-                              const std::string& example) const {
-    if (!n.IsSequence() || n.size() != count)
-      Fail(n, key, "expected a list of " + std::to_string(count) + " numbers", "e.g. " + example);
-    std::vector<double> out;
-    for (const auto& item : n) out.push_back(Number(item, key, range));
-    return out;
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
+  explicit TactileFileReader(std::string file) : YamlReader(std::move(file), kSchemaHint) {}
 };
 
 TaxelLayout ReadLayout(const TactileFileReader& r, const YAML::Node& n) {

@@ -231,7 +231,7 @@ TEST(UrdfLoaderTest, ContactSidecarSetsTheMaterialAndRejectsUnknownKeys) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              sidecar + ":4: key 'friction': unknown key: expected one of contact_damping_n_s_per_m, "
+              sidecar + ":4: key 'friction': unknown key in 'b': expected one of contact_damping_n_s_per_m, "
                         "contact_stiffness_n_per_m, deformable, lateral_friction, patch_length_mm, patch_width_mm, "
                         "restitution, rolling_friction_m, spinning_friction_m");
   }
