@@ -163,3 +163,60 @@ TEST(SlipRigTest, RejectsAnObjectWiderThanTheStroke) {
 
 }  // namespace
 }  // namespace slip
+
+namespace slip {
+namespace {
+
+// principal-axis angle of a pad's taxel forces in the pad plane, modulo 180 deg [rad]
+double ImageAxis(const TactileSensor& t, int pad) {
+  const TaxelLayout& layout = t.settings().layout;
+  double sum = 0.0, mx = 0.0, my = 0.0;
+  for (int i = 0; i < kTaxelsPerPad; ++i) {
+    const double f = t.taxel_forces()[pad * kTaxelsPerPad + i];
+    sum += f;
+    mx += f * layout.centre[i].x();
+    my += f * layout.centre[i].y();
+  }
+  mx /= sum;
+  my /= sum;
+  double sxx = 0.0, syy = 0.0, sxy = 0.0;
+  for (int i = 0; i < kTaxelsPerPad; ++i) {
+    const double f = t.taxel_forces()[pad * kTaxelsPerPad + i];
+    const double dx = layout.centre[i].x() - mx, dy = layout.centre[i].y() - my;
+    sxx += f * dx * dx;
+    syy += f * dy * dy;
+    sxy += f * dx * dy;
+  }
+  return 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+}
+
+double AngleMod180(double a) {
+  a = std::fmod(a, M_PI);
+  if (a < 0.0) a += M_PI;
+  return a;
+}
+
+TEST(SlipRigTest, TheTactileImageOfTheLineContactTurnsWithTheObject) {
+  // Training B lies on the pads as a line along its long axis: rotate it in the grasp and the
+  // image's principal axis (from contact geometry only) must follow, modulo 180 deg
+  double reference[2] = {0.0, 0.0};
+  for (double tilt_deg : {0.0, 45.0, 90.0, 135.0}) {
+    SlipRig rig(RigFor("train_b", tilt_deg * kDeg));
+    rig.HoldObject(true);
+    rig.CommandGripperForce(40.0);
+    for (int i = 0; i < 300; ++i) rig.Step();
+    for (int pad = 0; pad < 2; ++pad) {
+      const double axis = ImageAxis(rig.tactile(), pad);
+      if (tilt_deg == 0.0) reference[pad] = axis;
+      // pad 1 is mounted turned by pi about the approach axis: its image turns the other way
+      const double expected = reference[pad] + (pad == 0 ? -1.0 : 1.0) * tilt_deg * kDeg;
+      double error = std::abs(AngleMod180(axis) - AngleMod180(expected));
+      error = std::min(error, M_PI - error);
+      EXPECT_LT(error, 10.0 * kDeg) << "tilt " << tilt_deg << " deg, pad " << pad << ": image axis "
+                                    << axis / kDeg << " deg, expected " << expected / kDeg;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace slip
