@@ -2,6 +2,7 @@
 // A scene file (YAML, schema in scenes/README.md) as plain settings.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,6 +35,16 @@ struct ObjectConfig {
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();      // [m] world position when not in grasp
 };
 
+/// A slip experiment: the paper's procedure on the slip rig (arm, gripper and tactile pads come
+/// with the rig; the scene names the object and the grasp).
+struct SlipSceneConfig {
+  std::string object_urdf;                            // resolved absolute path
+  std::optional<int> opening_units;                   // open n units after the full grasp, or
+  std::optional<double> grip_force;                   // hold this normal force per pad [N]
+  double slope = 10.0 * M_PI / 180.0;                 // initial slope [rad]
+  double seconds = 7.0;                               // free slip after the slope [s]
+};
+
 struct SceneConfig {
   std::string file;                                   // the scene file
   std::string name;
@@ -45,6 +56,7 @@ struct SceneConfig {
   std::optional<ArmConfig> arm;
   std::optional<GripperConfig> gripper;
   std::vector<ObjectConfig> objects;
+  std::optional<SlipSceneConfig> slip;                // a slip experiment instead of arm/gripper/objects
 };
 
 /// Reads a scene file. Unknown keys, wrong types, bad values and files that do not resolve

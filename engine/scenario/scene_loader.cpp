@@ -76,7 +76,8 @@ std::optional<std::string> ResolveScenePath(const std::string& path, const std::
 SceneConfig LoadScene(const std::string& file) {
   const YAML::Node root = LoadYamlMap(file, "scene file", "see scenes/README.md");
   SceneReader r(file);
-  r.CheckMap(root, "scene", {"format", "name", "description", "seed", "duration_s", "world", "arm", "gripper", "objects"});
+  r.CheckMap(root, "scene", {"format", "name", "description", "seed", "duration_s", "world", "arm", "gripper", "objects",
+                       "slip"});
   const std::string format = r.Text(root, "format", "");
   if (format != kFormat) r.Fail(root["format"], "format", "unsupported format '" + format + "'", std::string("expected ") + kFormat);
 
@@ -129,6 +130,26 @@ SceneConfig LoadScene(const std::string& file) {
       if (obj.in_grasp && !s.gripper) r.Fail(o, "in_grasp", "in_grasp needs a gripper", "add a 'gripper' section");
       s.objects.push_back(obj);
     }
+  }
+  if (const YAML::Node n = root["slip"]) {
+    r.CheckMap(n, "slip", {"object", "open_units", "grip_force_n", "slope_deg", "seconds"});
+    if (s.arm || s.gripper || !s.objects.empty())
+      r.Fail(n, "slip", "a slip scene brings its own arm, gripper and object", "drop arm, gripper and objects");
+    SlipSceneConfig slip;
+    const YAML::Node object = r.Required(n, "slip", "object");
+    const std::string name = object.Scalar();
+    const auto path = ResolveScenePath(name, file);
+    const auto bundled = ResolveScenePath("assets/objects/" + name + "/" + name + ".urdf", file);
+    if (!path && !bundled)
+      r.Fail(object, "object", "no object '" + name + "'", "give an id from `slipsim objects` or an object URDF");
+    slip.object_urdf = path ? *path : *bundled;
+    if (n["open_units"]) slip.opening_units = r.Integer(n["open_units"], "open_units", 0, 255);
+    if (n["grip_force_n"]) slip.grip_force = r.Number(n["grip_force_n"], "grip_force_n", Range{0.0, 235.0});
+    if (slip.opening_units.has_value() == slip.grip_force.has_value())
+      r.Fail(n, "slip", "give exactly one of open_units and grip_force_n", "the grasp is either opened or held");
+    slip.slope = r.Number(n, "slope_deg", slip.slope / kDegToRad, 0.0, 90.0) * kDegToRad;
+    slip.seconds = r.Number(n, "seconds", slip.seconds, 0.0, 600.0);
+    s.slip = slip;
   }
   return s;
 }

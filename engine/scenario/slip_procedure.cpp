@@ -102,6 +102,24 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
   return r;
 }
 
+SlipRigConfig SlipRigFromScene(const SceneConfig& scene) {
+  SlipRigConfig rig;
+  rig.world = scene.world;
+  rig.seed = scene.seed;
+  rig.object_urdf = scene.slip ? scene.slip->object_urdf : std::string();
+  return rig;
+}
+
+SlipProcedureConfig SlipProcedureFromScene(const SceneConfig& scene) {
+  SlipProcedureConfig p;
+  if (!scene.slip) return p;
+  p.opening_units = scene.slip->opening_units.value_or(0);
+  p.grip_force = scene.slip->grip_force;
+  p.slope = scene.slip->slope;
+  p.seconds = scene.slip->seconds;
+  return p;
+}
+
 GridSearchResult GridSearchOpening(const SlipRigConfig& rig, int max_units, double seconds,
                                    const std::function<void(int)>& progress) {
   GridSearchResult g;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/scenario/scene_config.h"
 #include "engine/sim/slip_rig.h"
 
 namespace slip {
@@ -51,6 +52,10 @@ struct SlipResult {
 /// Runs the procedure. `progress` (optional) gets the fraction done.
 SlipResult RunSlip(const SlipRigConfig& rig, const SlipProcedureConfig& procedure,
                    const std::function<void(double)>& progress = {});
+
+/// The rig and procedure a slip scene describes (scene seed and world settings included).
+SlipRigConfig SlipRigFromScene(const SceneConfig& scene);
+SlipProcedureConfig SlipProcedureFromScene(const SceneConfig& scene);
 
 struct GridSearchResult {
   int opening_units = -1;                // smallest n in [0, max_units] slipping past 90 deg; -1 = none

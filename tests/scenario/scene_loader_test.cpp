@@ -49,7 +49,11 @@ TEST_F(SceneLoaderTest, ReadsUnitsAndResolvesPathsUpward) {
 TEST_F(SceneLoaderTest, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(Error("format: slipsim-scene-1\ndurration_s: 1\n"),
             "FILE:2: key 'durration_s': unknown key in 'scene': expected one of arm, description, duration_s, "
-            "format, gripper, name, objects, seed, world");
+            "format, gripper, name, objects, seed, slip, world");
+  EXPECT_EQ(Error("format: slipsim-scene-1\nslip:\n  object: models/ball.urdf\n"),
+            "FILE:3: key 'slip': give exactly one of open_units and grip_force_n: the grasp is either opened or held");
+  EXPECT_EQ(Error("format: slipsim-scene-1\nslip:\n  object: no_such_thing\n  open_units: 3\n"),
+            "FILE:3: key 'object': no object 'no_such_thing': give an id from `slipsim objects` or an object URDF");
   EXPECT_EQ(Error("format: slipsim-scene-9\n"),
             "FILE:1: key 'format': unsupported format 'slipsim-scene-9': expected slipsim-scene-1");
   EXPECT_EQ(Error("format: slipsim-scene-1\nduration_s: -3\n"),

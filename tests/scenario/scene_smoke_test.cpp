@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "engine/scenario/scene_run.h"
+#include "engine/scenario/slip_procedure.h"
 
 namespace slip {
 namespace {
@@ -25,6 +26,14 @@ TEST(SceneSmokeTest, EverySceneRunsHalfASecond) {
   for (const std::string& file : scenes) {
     SCOPED_TRACE(file);
     SceneConfig config = LoadScene(file);
+    if (config.slip) {
+      config.slip->seconds = 0.5;
+      const SlipResult r = RunSlip(SlipRigFromScene(config), SlipProcedureFromScene(config));
+      EXPECT_FALSE(r.failed) << r.failure;
+      EXPECT_TRUE(r.validated);
+      EXPECT_EQ(r.samples.size(), 50u);
+      continue;
+    }
     config.duration = std::min(config.duration, 0.5);
     SceneRun run(config);
     const RunSummary s = run.Run();

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/scenario/scene_run.h"
+#include "tools/slipsim/slip_command.h"
 
 namespace slip::cli {
 namespace {
@@ -68,6 +69,16 @@ void AddRunCommand(CLI::App& app) {
   cmd->callback([=] {
     SceneConfig config = LoadScene(*file);
     if (*duration >= 0.0) config.duration = *duration;
+    if (config.slip) {
+      // a slip experiment: the paper's procedure on the slip rig
+      if (*duration >= 0.0) config.slip->seconds = *duration;
+      const SlipRigConfig rig = SlipRigFromScene(config);
+      const SlipProcedureConfig procedure = SlipProcedureFromScene(config);
+      const SlipResult r = RunSlip(rig, procedure);
+      PrintSlipResult(r, rig, procedure, *json);
+      if (r.failed) throw CLI::RuntimeError(1);
+      return;
+    }
     SceneRun run(config);
     const RunSummary summary = run.Run();
     if (*json) {

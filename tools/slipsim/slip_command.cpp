@@ -45,6 +45,47 @@ std::string Seconds(double t) { return t < 0.0 ? std::string("never") : fmt::for
 
 }  // namespace
 
+void PrintSlipResult(const SlipResult& r, const SlipRigConfig& rig, const SlipProcedureConfig& p, bool json) {
+  const double n_mean = 0.5 * (r.force_at_slope[0] + r.force_at_slope[1]);
+  const bool held = p.grip_force.has_value();
+  if (json) {
+    nlohmann::json traj = nlohmann::json::array();
+    for (const SlipSample& s : r.samples) traj.push_back({s.time, s.angle * kRadToDeg});
+    nlohmann::json j{{"object", rig.object_urdf},
+                     {"opening_units", held ? nlohmann::json(nullptr) : nlohmann::json(p.opening_units)},
+                     {"grip_force_n", held ? nlohmann::json(*p.grip_force) : nlohmann::json(nullptr)},
+                     {"seed", rig.seed},
+                     {"grasp_position", r.grasp_position},
+                     {"commanded_position", r.commanded_position},
+                     {"validated", r.validated},
+                     {"failed", r.failed},
+                     {"failure", r.failure},
+                     {"time_to_90_s", r.time_to_90 < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.time_to_90)},
+                     {"time_to_180_s", r.time_to_180 < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.time_to_180)},
+                     {"max_angle_deg", r.max_angle * kRadToDeg},
+                     {"pad_normal_force_n", {r.force_at_slope[0], r.force_at_slope[1]}},
+                     {"model", PivotJson(r.pivot, n_mean)},
+                     {"trajectory_t_s_angle_deg", traj}};
+    std::cout << j.dump(1) << "\n";
+    return;
+  }
+  fmt::print("object {}: {} -> time to 90 deg {}, to 180 deg {}, max {:.1f} deg{}\n", rig.object_urdf,
+             held ? fmt::format("hold {:.2f} N", *p.grip_force)
+                  : fmt::format("grasp at {} then open {} (-> {})", r.grasp_position, p.opening_units,
+                                r.commanded_position),
+             Seconds(r.time_to_90), Seconds(r.time_to_180), r.max_angle * kRadToDeg,
+             r.failed ? " FAILED: " + r.failure : "");
+  fmt::print("pad normal force at the slope {:.2f} / {:.2f} N; validated by touch: {}\n", r.force_at_slope[0],
+             r.force_at_slope[1], r.validated ? "yes" : "no");
+  const PivotQuantities& q = r.pivot;
+  fmt::print("model: m {:.4f} kg, d {:.4f} m, I_axis {:.3e} kg m^2, mu {:.3f}, r_mean {:.2f} mm, "
+             "tau_max/pad {:.4f} N m at {:.2f} N, m g d {:.4f} N m, beta {:.4f} m s\n",
+             q.mass, q.com_distance, q.inertia_about_axis, q.friction, q.patch_mean_radius * 1e3,
+             q.TorsionalLimit(n_mean), n_mean, q.mass * 9.81 * q.com_distance, q.torsional_viscous);
+  for (size_t i = 0; i < r.samples.size(); i += 50)
+    fmt::print("  t {:6.2f} s  angle {:8.2f} deg\n", r.samples[i].time, r.samples[i].angle * kRadToDeg);
+}
+
 void AddSlipCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("slip", "Run one free slip: full grasp, open, initial slope, nothing stops it");
   struct Options {
@@ -77,42 +118,7 @@ void AddSlipCommand(CLI::App& app) {
     p.seconds = o->seconds;
     const SlipResult r = RunSlip(rig, p);
     if (!o->csv.empty()) WriteCsv(o->csv, r);
-    const double n_mean = 0.5 * (r.force_at_slope[0] + r.force_at_slope[1]);
-    if (o->json) {
-      nlohmann::json traj = nlohmann::json::array();
-      for (const SlipSample& s : r.samples) traj.push_back({s.time, s.angle * kRadToDeg});
-      nlohmann::json j{{"object", rig.object_urdf},
-                       {"opening_units", o->open},
-                       {"grip_force_n", o->force >= 0.0 ? nlohmann::json(o->force) : nlohmann::json(nullptr)},
-                       {"grasp_position", r.grasp_position},
-                       {"commanded_position", r.commanded_position},
-                       {"validated", r.validated},
-                       {"failed", r.failed},
-                       {"failure", r.failure},
-                       {"time_to_90_s", r.time_to_90 < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.time_to_90)},
-                       {"time_to_180_s", r.time_to_180 < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.time_to_180)},
-                       {"max_angle_deg", r.max_angle * kRadToDeg},
-                       {"pad_normal_force_n", {r.force_at_slope[0], r.force_at_slope[1]}},
-                       {"model", PivotJson(r.pivot, n_mean)},
-                       {"trajectory_t_s_angle_deg", traj}};
-      std::cout << j.dump(1) << "\n";
-    } else {
-      fmt::print("object {}: {} -> time to 90 deg {}, to 180 deg {}, max {:.1f} deg{}\n", rig.object_urdf,
-                 o->force >= 0.0 ? fmt::format("hold {:.1f} N", o->force)
-                                 : fmt::format("grasp at {} then open {} (-> {})", r.grasp_position, o->open,
-                                               r.commanded_position),
-                 Seconds(r.time_to_90), Seconds(r.time_to_180), r.max_angle * kRadToDeg,
-                 r.failed ? " FAILED: " + r.failure : "");
-      fmt::print("pad normal force at the slope {:.2f} / {:.2f} N; validated by touch: {}\n", r.force_at_slope[0],
-                 r.force_at_slope[1], r.validated ? "yes" : "no");
-      const PivotQuantities& q = r.pivot;
-      fmt::print("model: m {:.4f} kg, d {:.4f} m, I_axis {:.3e} kg m^2, mu {:.3f}, r_mean {:.2f} mm, "
-                 "tau_max/pad {:.4f} N m at {:.2f} N, m g d {:.4f} N m, beta {:.4f} m s\n",
-                 q.mass, q.com_distance, q.inertia_about_axis, q.friction, q.patch_mean_radius * 1e3,
-                 q.TorsionalLimit(n_mean), n_mean, q.mass * 9.81 * q.com_distance, q.torsional_viscous);
-      for (size_t i = 0; i < r.samples.size(); i += 50)
-        fmt::print("  t {:6.2f} s  angle {:8.2f} deg\n", r.samples[i].time, r.samples[i].angle * kRadToDeg);
-    }
+    PrintSlipResult(r, rig, p, o->json);
     if (r.failed) throw CLI::RuntimeError(1);
   });
 }
