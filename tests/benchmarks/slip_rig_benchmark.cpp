@@ -10,7 +10,9 @@ namespace {
 
 void BM_SlipRigStep(benchmark::State& state) {
   SlipRigConfig config;
-  config.object_urdf = ResolveObjectUrdf(state.range(0) == 0 ? "train_b" : "train_a");
+  // the objects' grid-searched openings (README): a free slip, not a drop
+  const bool train_b = state.range(0) == 0;
+  config.object_urdf = ResolveObjectUrdf(train_b ? "train_b" : "train_a");
   config.world.solver_iterations = static_cast<int>(state.range(1));
   SlipRig rig(config);
   // the paper's procedure up to the free slip: full grasp, open, slope
@@ -19,10 +21,11 @@ void BM_SlipRigStep(benchmark::State& state) {
   for (int i = 0; i < 300; ++i) rig.Step();
   rig.HoldObject(false);
   for (int i = 0; i < 300; ++i) rig.Step();
-  rig.CommandGripper(static_cast<uint8_t>(rig.gripper_status().g_po - 12), 0, 255);
+  rig.CommandGripper(static_cast<uint8_t>(rig.gripper_status().g_po - (train_b ? 9 : 5)), 0, 255);
   for (int i = 0; i < 300; ++i) rig.Step();
   rig.CommandToolRotation(10.0 * M_PI / 180.0);
   for (auto _ : state) benchmark::DoNotOptimize(rig.Step());
+  state.counters["angle_deg"] = rig.truth().angle * 180.0 / M_PI;
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
 }
