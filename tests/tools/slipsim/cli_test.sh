@@ -31,6 +31,8 @@ expect_bad malformed_urdf "$tmp/malformed.urdf:3: malformed XML" inspect "$tmp/m
 expect_bad unknown_joint "joint 'j': unknown joint type 'hinge'" inspect "$tmp/hinge.urdf"
 expect_bad bad_scene "$tmp/bad_scene.yaml:3: key 'bogus': unknown key" run "$tmp/bad_scene.yaml"
 expect_bad missing_scene "scene file not found" run "$tmp/none.yaml"
+expect_bad unknown_object "no_such_object: no such object or file" slip --object no_such_object --open 3
+expect_bad unknown_object_grid "no_such_object: no such object or file" gridsearch --object no_such_object
 
 # inspect the UR5: 6 revolute joints in RTDE order
 "$slipsim" inspect "$root/assets/robots/ur5/ur5.urdf" --json >"$tmp/ur5.json"
@@ -46,7 +48,7 @@ assert abs(d["moving_mass_kg"] - 16.9939) < 1e-6, d["moving_mass_kg"]
 PY
 
 # every subcommand answers --help
-for sub in inspect run objects; do
+for sub in inspect run objects slip gridsearch; do
   "$slipsim" "$sub" --help >"$tmp/help" 2>&1
   check "$sub --help" test $? -eq 0
 done
@@ -58,6 +60,24 @@ check "objects lists 8" test "$("$slipsim" objects --json | python3 -c 'import j
 h1=$("$slipsim" run "$root/scenes/basics/basics_arm_hold.yaml" --duration-s 0.3 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["trajectory_hash"])')
 h2=$("$slipsim" run "$root/scenes/basics/basics_arm_hold.yaml" --duration-s 0.3 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["trajectory_hash"])')
 check "deterministic scene hash ($h1 vs $h2)" test -n "$h1" -a "$h1" = "$h2"
+
+# a free slip: JSON with the model quantities, the CSV with 58 tactile columns, same seed same numbers
+"$slipsim" slip --object train_b --open 9 --seconds 1 --json --csv "$tmp/slip.csv" > "$tmp/slip1.json"
+check "slip exit 0" test $? -eq 0
+"$slipsim" slip --object train_b --open 9 --seconds 1 --json > "$tmp/slip2.json"
+check "slip deterministic" cmp -s "$tmp/slip1.json" "$tmp/slip2.json"
+check "slip JSON has the hand-check quantities" python3 - "$tmp/slip1.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+m = d["model"]
+assert abs(m["mass_kg"] - 0.099) < 1e-9 and m["com_distance_m"] > 0 and m["inertia_about_grasp_axis_kg_m2"] > 0
+assert m["torsional_limit_per_pad_n_m"] > 0 and len(d["trajectory_t_s_angle_deg"]) == 100
+PY
+check "slip CSV: header + 100 rows of 63 columns" python3 - "$tmp/slip.csv" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+assert rows[0][:2] == ["t_s", "angle_deg"] and len(rows) == 101 and all(len(r) == 63 for r in rows)
+PY
 
 echo "cli: $passes passed, $fails failed"
 test "$fails" -eq 0
