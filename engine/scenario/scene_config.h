@@ -43,6 +43,7 @@ struct SlipSceneConfig {
   std::optional<double> grip_force;                   // hold this normal force per pad [N]
   double slope = 10.0 * M_PI / 180.0;                 // initial slope [rad]
   double seconds = 7.0;                               // free slip after the slope [s]
+  std::string sensor_file;                            // tactile settings YAML; empty = built-in defaults
 };
 
 struct SceneConfig {

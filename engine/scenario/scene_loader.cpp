@@ -132,7 +132,7 @@ SceneConfig LoadScene(const std::string& file) {
     }
   }
   if (const YAML::Node n = root["slip"]) {
-    r.CheckMap(n, "slip", {"object", "open_units", "grip_force_n", "slope_deg", "seconds"});
+    r.CheckMap(n, "slip", {"object", "open_units", "grip_force_n", "slope_deg", "seconds", "sensor"});
     if (s.arm || s.gripper || !s.objects.empty())
       r.Fail(n, "slip", "a slip scene brings its own arm, gripper and object", "drop arm, gripper and objects");
     SlipSceneConfig slip;
@@ -149,6 +149,7 @@ SceneConfig LoadScene(const std::string& file) {
       r.Fail(n, "slip", "give exactly one of open_units and grip_force_n", "the grasp is either opened or held");
     slip.slope = r.Number(n, "slope_deg", slip.slope / kDegToRad, 0.0, 90.0) * kDegToRad;
     slip.seconds = r.Number(n, "seconds", slip.seconds, 0.0, 600.0);
+    if (n["sensor"]) slip.sensor_file = r.Path(n, "sensor");
     s.slip = slip;
   }
   return s;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/tactile/tactile_settings_loader.h"
+
 namespace slip {
 namespace {
 
@@ -107,6 +109,7 @@ SlipRigConfig SlipRigFromScene(const SceneConfig& scene) {
   rig.world = scene.world;
   rig.seed = scene.seed;
   rig.object_urdf = scene.slip ? scene.slip->object_urdf : std::string();
+  if (scene.slip && !scene.slip->sensor_file.empty()) rig.tactile = LoadTactileSettings(scene.slip->sensor_file);
   return rig;
 }
 

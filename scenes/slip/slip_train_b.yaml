@@ -12,3 +12,4 @@ slip:
   open_units: 9
   slope_deg: 10
   seconds: 7
+  sensor: assets/sensors/robotiq_tactile_4x7.yaml   # optional: tactile settings (these are the defaults)
