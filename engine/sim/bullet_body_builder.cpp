@@ -27,6 +27,9 @@ Eigen::Isometry3d FromBt(const btTransform& X) {
 
 btTransform BulletBody::GroupComTransform(int g) const {
   if (rigid) return rigid->getWorldTransform();
+  // every group has a collider, updated after each position step (the links' cached transforms
+  // are only refreshed by forward kinematics, one step behind)
+  if (colliders[g]) return colliders[g]->getWorldTransform();
   if (g == 0) return multibody->getBaseWorldTransform();
   return multibody->getLink(g - 1).m_cachedWorldTransform;
 }

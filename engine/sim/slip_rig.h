@@ -43,7 +43,7 @@ struct SlipRigConfig {
   // viscous torsion of the rubber pads, per pad: tau = beta N omega / (1 + |omega| / omega_c)
   // (rate-dependent rubber friction that saturates with sliding speed)
   double torsional_viscous = 0.17;         // beta [m s/rad]; with omega_c calibrated so the training
-                                           // objects turn 180 deg in 6.4 / 2.6 s (mean 4.5 s; paper: about 4 s)
+                                           // objects turn 180 deg in 5.8 / 3.9 s (mean 4.8 s; paper: about 4 s)
   double viscous_saturation_speed = 0.12;  // omega_c [rad/s]
   TactileSettings tactile;
   AccelerometerLabelConfig label;

@@ -159,23 +159,36 @@ Eigen::Vector3d World::LinkGroupCom(int body, int link) const {
   return FromBt(b.GroupComTransform(b.link_group.at(link)).getOrigin());
 }
 
+namespace {
+
+// angular and COM velocity of a multibody link (group g > 0), world frame
+std::pair<Eigen::Vector3d, Eigen::Vector3d> LinkTwist(const BulletBody& b, int g) {
+  // Featherstone's own propagation, in each link's frame (index 0 = the base)
+  const btMultiBody& mb = *b.multibody;
+  btAlignedObjectArray<btVector3> omega, vel;
+  omega.resize(mb.getNumLinks() + 1);
+  vel.resize(mb.getNumLinks() + 1);
+  mb.compTreeLinkVelocities(&omega[0], &vel[0]);
+  const btMatrix3x3 R = b.GroupComTransform(g).getBasis();
+  return {FromBt(R * omega[g]), FromBt(R * vel[g])};
+}
+
+}  // namespace
+
 Eigen::Vector3d World::LinkComLinearVelocity(int body, int link) const {
   const BulletBody& b = impl_->body(body);
   if (b.rigid) return FromBt(b.rigid->getLinearVelocity());
   const int g = b.link_group.at(link);
-  if (g == 0) return Eigen::Vector3d::Zero();
-  // Featherstone keeps link velocities in the link frame: rotate to world
-  const btTransform X = b.GroupComTransform(g);
-  return FromBt(X.getBasis() * b.multibody->getLink(g - 1).m_absFrameTotVelocity.getLinear());
+  if (g == 0) return FromBt(b.multibody->getBaseVel());
+  return LinkTwist(b, g).second;
 }
 
 Eigen::Vector3d World::LinkAngularVelocity(int body, int link) const {
   const BulletBody& b = impl_->body(body);
   if (b.rigid) return FromBt(b.rigid->getAngularVelocity());
   const int g = b.link_group.at(link);
-  if (g == 0) return Eigen::Vector3d::Zero();
-  const btTransform X = b.GroupComTransform(g);
-  return FromBt(X.getBasis() * b.multibody->getLink(g - 1).m_absFrameTotVelocity.getAngular());
+  if (g == 0) return FromBt(b.multibody->getBaseOmega());
+  return LinkTwist(b, g).first;
 }
 
 int World::LinkGroupRoot(int body, int link) const {

@@ -8,6 +8,8 @@
 
 #include "engine/core/config_error.h"
 #include "engine/core/pivot_model.h"
+#include "tests/support/inline_urdf.h"
+#include "tests/support/temp_dir.h"
 
 namespace slip {
 namespace {
@@ -157,8 +159,26 @@ TEST(SlipRigTest, SameSeedSameRunAndTheLabelModelMatchesThePaper) {
   EXPECT_NEAR(worst, 2.1, 0.5);     // paper: max 2.1 deg
 }
 
-TEST(SlipRigTest, RejectsAnObjectWiderThanTheStroke) {
+TEST(SlipRigTest, RejectsUnknownObjectsAndObjectsWiderThanTheStroke) {
   EXPECT_THROW(ResolveObjectUrdf("no_such_object"), ConfigError);
+  testing::TempDir dir;
+  const std::string urdf = dir.Write(
+      "box.urdf",
+      "<robot name=\"box\"><link name=\"b\">" + testing::Inertial(1.0, "0 0 0", 0.01, 0.01, 0.01) +
+          "<collision><geometry><box size=\"0.095 0.04 0.2\"/></geometry></collision></link>"
+          "<link name=\"grasp\"/><joint name=\"g\" type=\"fixed\"><parent link=\"b\"/><child link=\"grasp\"/>"
+          "</joint></robot>");
+  dir.Write("box.contact.yaml",
+            "format: slipsim-contact-1\nlinks:\n  b:\n    patch_length_mm: 20\n    patch_width_mm: 10\n"
+            "object:\n  grasp_frame: grasp\n");
+  SlipRigConfig config;
+  config.object_urdf = urdf;
+  try {
+    SlipRig rig(config);
+    FAIL() << "a 95 mm wide object fit an 85 mm stroke";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("wider than the gripper opens"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

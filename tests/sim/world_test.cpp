@@ -74,6 +74,24 @@ TEST(WorldTest, PendulumPeriodMatchesTheCompoundPendulumFormula) {
   EXPECT_NEAR(measured / expected, 1.0, 0.005) << "measured " << measured << " s, expected " << expected << " s";
 }
 
+TEST(WorldTest, MultibodyLinkVelocitiesFollowTheJointRate) {
+  const double d = 0.25;
+  World world;
+  const int id = world.AddModel(LoadUrdfString(PendulumUrdf(0.8, d, 0.004, "0 0 0", "1 0 0"), "p.urdf"),
+                                Eigen::Isometry3d::Identity());
+  world.ResetJointState(id, {0.4});
+  for (int i = 0; i < 200; ++i) world.Step();
+  const double qd = world.JointVelocities(id)[0];
+  ASSERT_GT(std::abs(qd), 0.1);
+  const Eigen::Vector3d w = world.LinkAngularVelocity(id, 1);
+  EXPECT_TRUE(w.isApprox(Eigen::Vector3d(qd, 0, 0), 1e-9)) << w.transpose();
+  // the COM moves on a circle about the hinge (0, 0, 1): v = w x r
+  const Eigen::Vector3d r = world.LinkGroupCom(id, 1) - Eigen::Vector3d(0, 0, 1);
+  EXPECT_NEAR(r.norm(), d, 1e-9);
+  EXPECT_TRUE(world.LinkComLinearVelocity(id, 1).isApprox(w.cross(r), 1e-9))
+      << world.LinkComLinearVelocity(id, 1).transpose() << " vs " << w.cross(r).transpose();
+}
+
 TEST(WorldTest, PendulumUsesTheRotatedInertiaFromTheFile) {
   // inertial frame turned 90 deg about z: the hinge (x) then sees iyy of the file
   const double m = 0.5, d = 0.1, icom = 0.01, g = 9.81;
