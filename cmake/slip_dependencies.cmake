@@ -20,3 +20,24 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+
+# The learned model: LibTorch (libtorch-dev; libopenblas0-pthread gives it a fast BLAS) and HDF5 (C API)
+# for datasets.
+find_package(Torch REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+add_library(slip_torch INTERFACE)
+target_link_libraries(slip_torch INTERFACE ${TORCH_LIBRARIES})
+target_include_directories(slip_torch SYSTEM INTERFACE ${TORCH_INCLUDE_DIRS})
+add_library(slip_hdf5 INTERFACE)
+target_link_libraries(slip_hdf5 INTERFACE PkgConfig::HDF5)
+
+# Rendering: OpenGL 3.3 core through libepoxy (GL and EGL entry points), GLFW windows, EGL headless
+# contexts, Dear ImGui (its GLFW/OpenGL3 backends are built from the sources libimgui-dev ships),
+# stb_image_write for PNG frames.
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+set(SLIP_IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends
+  CACHE PATH "Dear ImGui backend sources shipped by libimgui-dev")

@@ -8,7 +8,7 @@
 #include "engine/tactile/dynamic_channel.h"
 #include "engine/tactile/gaussian_source.h"
 #include "engine/tactile/pad_contact_input.h"
-#include "engine/tactile/tactile_frame.h"
+#include "engine/core/tactile_frame.h"
 #include "engine/tactile/tactile_settings.h"
 
 namespace slip {

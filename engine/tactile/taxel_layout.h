@@ -4,10 +4,9 @@
 #include <Eigen/Core>
 #include <array>
 
-namespace slip {
+#include "engine/core/tactile_frame.h"
 
-/// Taxels per pad, fixed by the Robotiq frame format (7 rows x 4 columns).
-constexpr int kTaxelsPerPad = 28;
+namespace slip {
 
 /// Taxel centres of one pad in the pad frame (z = 0 on the contact surface). Index = row * cols + col;
 /// row 0 at -y (rows run along the 37.5 mm length), col 0 at -x (columns along the 22 mm width).

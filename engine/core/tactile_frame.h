@@ -4,9 +4,10 @@
 #include <array>
 #include <cstdint>
 
-#include "engine/tactile/taxel_layout.h"
-
 namespace slip {
+
+/// Taxels per pad, fixed by the Robotiq frame format (7 rows x 4 columns).
+constexpr int kTaxelsPerPad = 28;
 
 constexpr int kTactilePads = 2;                                  ///< pad 0 = left finger, pad 1 = right
 constexpr int kFrameTaxels = kTactilePads * kTaxelsPerPad;       ///< 56 static values per frame
