@@ -1,0 +1,65 @@
+#pragma once
+// The loaded Deep Predictive Model (weights as Eigen matrices, normalization, metadata), immutable once
+// loaded. Shared by the predictor, the analysis and the model-file reader/writer; no LibTorch types.
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/core/tactile_frame.h"
+#include "engine/dpm/dpm_predictor.h"
+
+namespace slip {
+
+constexpr int kDpmModelFormatVersion = 1;
+/// Features per frame: 56 static taxels above their open-gripper baseline, then the 2 dynamic values.
+constexpr int kDpmFeatures = kFrameTaxels + kTactilePads;
+/// The input layout written into (and checked in) every model file.
+constexpr const char* kDpmInputLayout = "s_minus_baseline[56],d[2];counts;window=5;horizon=20";
+
+/// Network sizes: 2 LSTM layers -> flatten (window x hidden) -> dense -> ReLU -> dropout -> dense ->
+/// ReLU -> dropout -> dense (kDpmHorizon outputs).
+struct DpmArchitecture {
+  int lstm_hidden = 32;        // units per LSTM layer
+  int lstm_layers = 2;         // fixed at 2 by the paper (checked on load)
+  int dense1 = 128;            // units of the first dense layer
+  int dense2 = 64;             // units of the second dense layer
+  double dropout = 0.2;        // probability of dropping a unit after dense1 and dense2 [-]
+};
+
+/// x_norm = (x - mean) / scale per feature; angle = target_mean + target_scale * y.
+struct DpmNormalization {
+  std::array<double, kDpmFeatures> input_mean{};   // [counts]
+  std::array<double, kDpmFeatures> input_scale{};  // [counts], > 0
+  double target_mean = 0.0;                        // [rad]
+  double target_scale = 1.0;                       // [rad], > 0
+};
+
+/// One LSTM layer in PyTorch's layout: gates stacked (input, forget, cell, output).
+struct DpmLstmWeights {
+  Eigen::MatrixXf w_ih;  // [4H, in]
+  Eigen::MatrixXf w_hh;  // [4H, H]
+  Eigen::VectorXf b;     // [4H] = b_ih + b_hh
+};
+
+struct DpmDenseWeights {
+  Eigen::MatrixXf w;     // [out, in]
+  Eigen::VectorXf b;     // [out]
+};
+
+class DpmModel {
+ public:
+  DpmArchitecture architecture;
+  DpmNormalization normalization;
+  double frame_rate_hz = 100.0;                    // [Hz] the rate of the training data
+  std::vector<DpmLstmWeights> lstm;                // lstm_layers entries
+  std::array<DpmDenseWeights, 3> dense;            // dense1, dense2, output
+  std::string metadata_json;                       // the file's metadata, as stored
+};
+
+/// The features of one frame (counts above `baseline` for the static taxels; the dynamic values as
+/// they are), not yet normalized.
+void DpmFrameFeatures(const TactileFrame& frame, const TactileFrame& baseline, float* out) noexcept;
+
+}  // namespace slip
