@@ -1,8 +1,12 @@
 # slip_core: types, errors, kinematics, interfaces. Depends on Eigen only.
 add_library(slip_core
   config_error.cpp
+  control_loop.cpp
+  controller_params.cpp
+  controller_registry.cpp
   mesh_mass_properties.cpp
   pivot_model.cpp
+  safety_filter.cpp
   ur_kinematics.cpp
 )
 target_link_libraries(slip_core PUBLIC Eigen3::Eigen slip_options)

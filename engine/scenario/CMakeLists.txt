@@ -1,5 +1,6 @@
 # slip_scenario: scene files (YAML) and headless scene runs.
 add_library(slip_scenario
+  experiment.cpp
   scene_loader.cpp
   scene_run.cpp
   slip_procedure.cpp

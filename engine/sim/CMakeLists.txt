@@ -12,6 +12,7 @@ add_library(slip_sim
   rigid_body_groups.cpp
   robot_model.cpp
   robotiq_gripper_model.cpp
+  sim_robot.cpp
   slip_rig.cpp
   urdf_loader.cpp
   world.cpp

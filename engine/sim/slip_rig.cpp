@@ -124,7 +124,7 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   const int pad_joint = gripper_model->ParentJointOf(pad_links_[0]);
   const int pad_link = pad_joint < 0 ? pad_links_[0] : gripper_model->joints[pad_joint].parent;
   pad_friction_ = gripper_model->links[pad_link].material.lateral_friction;
-  pivot_.friction = pad_friction_ * body.material.lateral_friction;
+  pivot_.friction = pad_friction_ * body.material.lateral_friction * config_.friction_scale;
   pivot_.patch_mean_radius = RectangleMeanRadius(patch_w, patch_l);
   pivot_.torsional_viscous = config_.torsional_viscous;
   pivot_.viscous_saturation_speed = config_.viscous_saturation_speed;
@@ -134,6 +134,8 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   for (LinkModel& l : rigid_contact->links) {
     l.material.contact_stiffness = 0.0;
     l.material.contact_damping = 0.0;
+    l.material.lateral_friction *= config_.friction_scale;
+    l.material.spinning_friction *= config_.friction_scale;
   }
   object_ = rigid_contact;
   spinning_friction_ = object_->links[object_->root].material.spinning_friction;
@@ -155,7 +157,8 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   X_WG.translation() = 0.5 * (X0.translation() + X1.translation());
   Eigen::Isometry3d tilt = Eigen::Isometry3d::Identity();
   tilt.linear() = Eigen::AngleAxisd(config_.object_tilt, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  object_body_ = world_->AddModel(object_, X_WG * tilt * object_->LinkPoseInRoot(object_grasp_link_).inverse());
+  const Eigen::Isometry3d shift(Eigen::Translation3d(0.0, 0.0, -config_.grasp_offset));
+  object_body_ = world_->AddModel(object_, X_WG * tilt * shift * object_->LinkPoseInRoot(object_grasp_link_).inverse());
   // close each finger onto the object's surface (found by ray casting, whatever the shape)
   double gap = kRayLength;
   for (const Eigen::Isometry3d& X : {X0, X1}) {
@@ -216,7 +219,24 @@ void SlipRig::CommandGripper(uint8_t position, uint8_t speed, uint8_t force) {
 
 void SlipRig::CommandGripperForce(double newtons_per_finger) { gripper_.CommandForce(newtons_per_finger); }
 
-void SlipRig::CommandToolRotation(double angle) { tool_rotation_target_ = angle; }
+void SlipRig::CommandToolRotation(double angle) {
+  joint_mode_ = false;
+  tool_rotation_target_ = angle;
+}
+
+void SlipRig::CommandJointTargets(const std::array<double, 6>& q) {
+  joint_mode_ = true;
+  joint_targets_ = q;
+}
+
+const std::vector<double>& SlipRig::arm_joint_velocities() const { return servo_->reference_velocity(); }
+
+Eigen::Isometry3d SlipRig::ArmLinkPose(int link) const {
+  std::vector<double> q_all(arm_->joints.size(), 0.0);
+  const auto movable = arm_->MovableJoints();
+  for (size_t k = 0; k < movable.size(); ++k) q_all[movable[k]] = servo_->reference_position()[k];
+  return arm_->LinkPoseInRoot(link, q_all);
+}
 
 void SlipRig::HoldObject(bool held) {
   world_->SetBodyGravity(object_body_, held ? Eigen::Vector3d::Zero() : config_.world.gravity);
@@ -227,17 +247,21 @@ void SlipRig::DriveArm() {
   const double t = world_->time();
   if (t + 1e-12 >= next_control_tick_) {
     next_control_tick_ += servo_->config().control_period;
-    // the tool turns about the grasp axis through the pads' midpoint (the initial slope)
-    const double step = kToolRotationRate * servo_->config().control_period;
-    tool_rotation_ += std::clamp(tool_rotation_target_ - tool_rotation_, -step, step);
-    const Eigen::Isometry3d X_W_pads = X_W_tool_start_ * X_tool_pads_;
-    Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
-    turn.linear() = Eigen::AngleAxisd(tool_rotation_, X_W_pads.linear().col(0)).toRotationMatrix();
-    turn.translation() = X_W_pads.translation() - turn.linear() * X_W_pads.translation();
-    JointVector q_now;
-    for (int k = 0; k < 6; ++k) q_now(k) = servo_->reference_position()[k];
-    if (const auto q = kinematics_.InverseNearest(turn * X_W_tool_start_, q_now))
-      servo_->CommandPosition(std::vector<double>(q->data(), q->data() + 6));
+    if (joint_mode_) {
+      servo_->CommandPosition(std::vector<double>(joint_targets_.begin(), joint_targets_.end()));
+    } else {
+      // the tool turns about the grasp axis through the pads' midpoint (the initial slope)
+      const double step = kToolRotationRate * servo_->config().control_period;
+      tool_rotation_ += std::clamp(tool_rotation_target_ - tool_rotation_, -step, step);
+      const Eigen::Isometry3d X_W_pads = X_W_tool_start_ * X_tool_pads_;
+      Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+      turn.linear() = Eigen::AngleAxisd(tool_rotation_, X_W_pads.linear().col(0)).toRotationMatrix();
+      turn.translation() = X_W_pads.translation() - turn.linear() * X_W_pads.translation();
+      JointVector q_now;
+      for (int k = 0; k < 6; ++k) q_now(k) = servo_->reference_position()[k];
+      if (const auto q = kinematics_.InverseNearest(turn * X_W_tool_start_, q_now))
+        servo_->CommandPosition(std::vector<double>(q->data(), q->data() + 6));
+    }
   }
   servo_->Advance(dt);
   // kinematic arm: the gripper base follows the servo reference exactly

@@ -35,6 +35,9 @@ struct SlipRigConfig {
   std::string object_urdf;                 // required
   Eigen::Vector3d tool_position{0.45, 0.11, 0.35};  // tool0 in the arm base frame at the start [m]
   double object_tilt = 0.0;                // the object starts turned this far from upright in the grasp [rad]
+  double grasp_offset = 0.0;               // grasp this far up the object's long axis from its grasp frame [m]
+                                           // (pivot() quantities stay those of the nominal grasp frame)
+  double friction_scale = 1.0;             // scales the object's Coulomb and torsional friction [-]
   bool limit_surface = true;               // couple torsion to the tangential load (off: independent limits)
   double control_rate_hz = 125.0;          // UR CB3 cycle
   RobotiqGripperConfig gripper;
@@ -84,6 +87,9 @@ class SlipRig {
   /// Rotates the tool about the grasp axis (through the pad midpoint) to `angle` [rad] from the
   /// start pose; the UR servo takes it at its speed/acceleration limits.
   void CommandToolRotation(double angle);
+  /// servoj: moves the arm to joint targets [rad] (RTDE order) at the servo's limits; replaces the
+  /// tool rotation until the next CommandToolRotation (which is again relative to the start pose).
+  void CommandJointTargets(const std::array<double, 6>& q);
   /// While held, gravity does not act on the object (a person holds it until the grasp closes).
   void HoldObject(bool held);
 
@@ -94,6 +100,16 @@ class SlipRig {
   const RobotiqGripperStatus& gripper_status() const { return gripper_.status(); }
   const TactileSensor& tactile() const { return *tactile_; }
   const std::vector<double>& arm_joints() const;
+  const std::vector<double>& arm_joint_velocities() const;  ///< [rad/s]
+  const UrKinematics& kinematics() const { return kinematics_; }
+  /// The pads' midpoint frame in tool0 (x = grasp axis, z = upright in the slip pose) [m].
+  const Eigen::Isometry3d& X_tool_pads() const { return X_tool_pads_; }
+  int gripper_body() const { return gripper_body_; }
+  int object_body() const { return object_body_; }
+  /// The arm is kinematic (not a World body): its model and its links' poses in the world (the
+  /// arm base sits at the world origin) at the servo's current joints, for rendering.
+  const RobotModel& arm_model() const { return *arm_; }
+  Eigen::Isometry3d ArmLinkPose(int link) const;
 
   // ground truth (recorders and metrics only)
   const SlipRigTruth& truth() const { return truth_; }
@@ -136,6 +152,8 @@ class SlipRig {
   Eigen::Vector3d base_velocity_ = Eigen::Vector3d::Zero();          // of the base origin [m/s]
   Eigen::Vector3d base_omega_ = Eigen::Vector3d::Zero();             // [rad/s]
   double tool_rotation_target_ = 0.0;      // [rad]
+  bool joint_mode_ = false;                // servoj targets instead of the tool rotation
+  std::array<double, 6> joint_targets_{};  // [rad]
   double tool_rotation_ = 0.0;             // current commanded rotation, rate limited [rad]
   double next_control_tick_ = 0.0;         // [s]
   double next_gap_time_ = 0.0;             // [s]

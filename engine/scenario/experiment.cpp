@@ -1,0 +1,126 @@
+#include "engine/scenario/experiment.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "engine/core/config_error.h"
+
+namespace slip {
+namespace {
+
+constexpr double kTurnThreshold = M_PI / 180.0;  // [rad] the tool counts as turning past 1 deg
+
+}  // namespace
+
+Experiment::Experiment(const ExperimentConfig& config, const ControllerRegistry& registry)
+    : config_(config), registry_(registry) {
+  Reset(config_.robot.rig.seed);
+}
+
+Experiment::~Experiment() = default;
+
+void Experiment::Reset(uint64_t seed) {
+  // robot, then controller (its Info tells whether the oracle channel is filled), then the loop
+  controller_ = registry_.Create(config_.controller, config_.params);
+  SimRobotConfig robot = config_.robot;
+  robot.rig.seed = seed;
+  robot.oracle = controller_->Info().reads_oracle;
+  robot_ = std::make_unique<SimRobot>(robot);
+  robot_->Connect();
+  loop_ = std::make_unique<ControlLoop>(*robot_);
+  record_.clear();
+  record_.reserve(static_cast<std::size_t>(robot.duration * robot.tick_rate_hz) + 2);
+  angle0_ = robot_->rig().truth().angle;
+  finished_ = false;
+  failed_ = false;
+  failure_.clear();
+  wall_seconds_ = 0.0;
+  const IoStatus status = loop_->Start(*controller_);
+  if (status == IoStatus::kFailed) {
+    failed_ = true;
+    failure_ = robot_->rig().world().failure();
+  }
+  finished_ = status != IoStatus::kOk;
+  Record();
+}
+
+bool Experiment::StepControl() {
+  if (finished_) return false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const IoStatus status = loop_->Tick();
+  wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (status == IoStatus::kFailed) {
+    failed_ = true;
+    failure_ = robot_->rig().world().failure();
+  }
+  finished_ = status != IoStatus::kOk;
+  Record();
+  return !finished_;
+}
+
+ExperimentMetrics Experiment::Run(const std::function<void(double)>& progress) {
+  std::int64_t i = 0;
+  while (StepControl())
+    if (progress && ++i % 100 == 0) progress(std::min(1.0, time() / config_.robot.duration));
+  if (progress) progress(1.0);
+  return Metrics();
+}
+
+void Experiment::SwapController(const std::string& name, const ControllerParams& params) {
+  std::unique_ptr<Controller> next = registry_.Create(name, params);
+  if (next->Info().reads_oracle != controller_->Info().reads_oracle)
+    throw ConfigError("controller '" + name + "': swapping to or from the oracle needs a reset of the experiment");
+  loop_->SwapController(*next);
+  controller_ = std::move(next);
+  config_.controller = name;
+  config_.params = params;
+}
+
+void Experiment::Record() {
+  const SlipRigTruth& truth = robot_->rig().truth();
+  const Observation& obs = loop_->observation();
+  const ControllerTelemetry& tel = controller_->Telemetry();
+  ExperimentSample s;
+  s.time = robot_->time();
+  s.in_hand_angle = truth.angle - angle0_;
+  s.tool_rotation = obs.tool_rotation;
+  s.angle = s.in_hand_angle + s.tool_rotation;
+  s.estimate = tel.estimate;
+  s.prediction_last = tel.has_prediction ? tel.prediction[kPredictionHorizon - 1]
+                                         : std::numeric_limits<double>::quiet_NaN();
+  s.normal_force = truth.normal_force;
+  s.gripper_position = obs.gripper.g_po;
+  s.phase = tel.phase;
+  record_.push_back(s);
+}
+
+ExperimentMetrics Experiment::Metrics() const {
+  ExperimentMetrics m;
+  m.controller = config_.controller;
+  m.oracle = controller_->Info().reads_oracle;
+  m.failed = failed_;
+  m.failure = failure_;
+  m.duration = robot_->time();
+  m.ticks = loop_->ticks();
+  m.step_latency = loop_->StepLatency();
+  m.wall_seconds = wall_seconds_;
+  m.stop_time = controller_->Telemetry().stop_time;
+  bool turning = false;
+  double turn_angle = 0.0;
+  for (const ExperimentSample& s : record_) {
+    m.max_angle = std::max(m.max_angle, s.angle);
+    m.max_tool_rotation = std::max(m.max_tool_rotation, std::abs(s.tool_rotation));
+    if (!turning && std::abs(s.tool_rotation) > kTurnThreshold) {
+      turning = true;
+      turn_angle = s.angle;
+    }
+    if (turning) m.max_orientation_drift = std::max(m.max_orientation_drift, std::abs(s.angle - turn_angle));
+  }
+  if (!record_.empty()) m.final_angle = record_.back().angle;
+  m.offset = m.final_angle - config_.target;
+  return m;
+}
+
+}  // namespace slip

@@ -1,0 +1,100 @@
+#pragma once
+// A controlled experiment on the simulated robot, one control tick at a time: SimRobot + a controller
+// from the registry + the control loop + the recorder and metrics (ground truth stays here).
+//
+// Angles in records and metrics: the object's tilt about the grasp axis from its orientation at the
+// start of the episode, in the world (in-hand angle + the tool's rotation about the grasp axis), so
+// a stuck object after the 10 deg initial slope reads 10 deg, as the paper's accelerometer did.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/control_loop.h"
+#include "engine/core/controller_registry.h"
+#include "engine/sim/sim_robot.h"
+
+namespace slip {
+
+struct ExperimentConfig {
+  SimRobotConfig robot;
+  std::string controller;                  // registry name
+  ControllerParams params;                 // its parameters
+  double target = 90.0 * M_PI / 180.0;     // [rad] the goal angle the offset is measured from
+};
+
+/// One control tick of record (ground truth and what the controller published).
+struct ExperimentSample {
+  double time = 0.0;                       // [s] episode time
+  double angle = 0.0;                      // [rad] world tilt about the grasp axis (see above)
+  double in_hand_angle = 0.0;              // [rad] relative to the gripper, from the start
+  double tool_rotation = 0.0;              // [rad] about the grasp axis, from the TCP pose
+  double estimate = 0.0;                   // [rad] the controller's estimate (NaN if none)
+  double prediction_last = 0.0;            // [rad] its prediction at the last horizon step (NaN if none)
+  std::array<double, 2> normal_force{};    // [N] per pad
+  std::uint8_t gripper_position = 0;       // gPO
+  const char* phase = "";
+};
+
+struct ExperimentMetrics {
+  std::string controller;
+  bool oracle = false;                     // the controller read ground truth (a baseline)
+  bool failed = false;
+  std::string failure;
+  double duration = 0.0;                   // [s] simulated
+  double final_angle = 0.0;                // [rad] at the end
+  double offset = 0.0;                     // [rad] final_angle - target (positive = overshoot)
+  double max_angle = 0.0;                  // [rad]
+  double stop_time = -1.0;                 // [s] when the controller commanded the stop; -1 = never
+  double max_tool_rotation = 0.0;          // [rad] |tool rotation| reached
+  double max_orientation_drift = 0.0;      // [rad] max |angle - its value when the tool started to
+                                           // turn (1 deg)| from then on (the keep-orientation metric)
+  std::int64_t ticks = 0;
+  LatencySummary step_latency;             // controller Step wall time
+  double wall_seconds = 0.0;               // [s] wall time of the run
+};
+
+class Experiment {
+ public:
+  /// Builds the robot and the controller (throws ConfigError on bad settings or parameters).
+  Experiment(const ExperimentConfig& config, const ControllerRegistry& registry);
+  ~Experiment();
+
+  /// Connects the robot and starts the loop; called by the constructor, again after Reset.
+  void Reset(uint64_t seed);
+  /// One control tick (read -> step -> filter -> write); false once the episode is over.
+  bool StepControl();
+  bool finished() const { return finished_; }
+  /// Runs to the end; `progress` (optional) gets the fraction done.
+  ExperimentMetrics Run(const std::function<void(double)>& progress = {});
+
+  /// Swaps the running controller between ticks (throws ConfigError like the constructor).
+  void SwapController(const std::string& name, const ControllerParams& params);
+
+  const ExperimentConfig& config() const { return config_; }
+  const SimRobot& robot() const { return *robot_; }
+  const SlipRig& rig() const { return robot_->rig(); }
+  const Controller& controller() const { return *controller_; }
+  const Observation& observation() const { return loop_->observation(); }
+  const std::vector<ExperimentSample>& record() const { return record_; }
+  double time() const { return robot_->time(); }
+  ExperimentMetrics Metrics() const;
+
+ private:
+  void Record();
+
+  ExperimentConfig config_;
+  const ControllerRegistry& registry_;
+  std::unique_ptr<SimRobot> robot_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<ControlLoop> loop_;
+  std::vector<ExperimentSample> record_;
+  double angle0_ = 0.0;                    // truth angle at the start [rad]
+  bool finished_ = false;
+  bool failed_ = false;
+  std::string failure_;
+  double wall_seconds_ = 0.0;
+};
+
+}  // namespace slip
