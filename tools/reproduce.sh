@@ -1,55 +1,146 @@
 #!/usr/bin/env bash
-# The main job behind `tools/run reproduce`. Today: the foundation and slip-physics parts of the
-# paper's pipeline, results under out/reproduce/:
-#   1. inspect the UR5 model, list the eight objects;
-#   2. run scenes/basics/basics_arm_hold.yaml (the arm holding an object while it moves);
-#   3. grid-search the opening of every object (SPEC: smallest of 0..15 units slipping past 90 deg in 7 s);
-#   4. one free slip of each training object at its opening, with the 100 Hz tactile CSV.
-# Later issues grow this into collect -> train -> analyze -> evaluate -> report.
+# The main job behind `tools/run reproduce`: the paper's whole pipeline, then one report.
+#   1. the models: inspect the UR5, list the eight objects
+#   2. grid-search every object's opening (SPEC: smallest of 0..15 units slipping past 90 deg in 7 s)
+#   3. collect 200 demonstrations of the training objects (HDF5)
+#   4. train the DPM (LibTorch)
+#   5. analyze it on the test split (MC dropout, Fig. 5-7)
+#   6. evaluate the stopping experiment on all eight objects (DPM, oracle and timed baselines,
+#      lookahead sweep; Fig. 8)
+#   7. the dynamic experiments (keep orientation, centrifugal) and the headless benchmark
+#   8. frame strips of each experiment (headless EGL)
+#   9. the report: out/report/index.html
+# Results go to out/reproduce/. A step whose inputs (its command line, the slipsim binary and the
+# files it reads) are unchanged since its last successful run is reused: its stamp file holds the
+# inputs' hash. REPRODUCE_FORCE=1 reruns everything.
 set -euo pipefail
 build_dir="$1"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="$root/out/reproduce"
-mkdir -p "$out"
+report="$root/out/report"
+stamps="$out/.stamps"
+mkdir -p "$out" "$report" "$stamps"
 slipsim="$build_dir/tools/slipsim/slipsim"
+py=/usr/bin/python3   # Debian's python3 with matplotlib (tools/debian-packages.txt)
+seed="${REPRODUCE_SEED:-1}"
+demos="${REPRODUCE_DEMOS:-200}"
+trials="${REPRODUCE_TRIALS:-10}"
+jobs="${SLIP_JOBS:-$(nproc)}"
 objects=(train_a train_b object_3 object_4 object_5 object_6 object_7 object_8)
+total=9
+t_start=$(date +%s)
 
-echo "[reproduce] 1/4 inspect the UR5 and list the objects -> $out/ur5_inspect.json, objects.json"
-"$slipsim" inspect "$root/assets/robots/ur5/ur5.urdf" --json > "$out/ur5_inspect.json"
-"$slipsim" objects --json > "$out/objects.json"
+say() { printf '[reproduce] %s\n' "$*" >&2; }
 
-echo "[reproduce] 2/4 scenes/basics/basics_arm_hold.yaml -> $out/basics_arm_hold.json"
-"$slipsim" run "$root/scenes/basics/basics_arm_hold.yaml" --json > "$out/basics_arm_hold.json"
+# hash of a step's inputs: its name and command line, the binary, and every input file's content
+inputs_hash() {
+  local name="$1"; shift
+  local -a files=("$@")
+  {
+    echo "$name"
+    sha256sum "$slipsim" | cut -d' ' -f1
+    for f in "${files[@]}"; do
+      if [[ -d "$f" ]]; then find "$f" -type f -print0 | sort -z | xargs -0 sha256sum
+      elif [[ -f "$f" ]]; then sha256sum "$f"
+      else echo "missing $f"; fi
+    done
+  } | sha256sum | cut -d' ' -f1
+}
 
-echo "[reproduce] 3/4 grid search of the opening, 8 objects (two at a time) -> $out/gridsearch_<id>.json"
-for i in "${!objects[@]}"; do
-  id="${objects[$i]}"
-  "$slipsim" gridsearch --object "$id" --json > "$out/gridsearch_$id.json" 2>/dev/null &
-  if (( i % 2 == 1 )); then wait; echo "[reproduce]     done ${objects[$((i - 1))]}, $id"; fi
-done
-wait
+# step N TITLE NAME "input files" -- command...: runs the command unless its stamp matches
+step() {
+  local n="$1" title="$2" name="$3" files="$4"; shift 5
+  local -a file_list
+  read -r -a file_list <<< "$files"
+  local h
+  h=$(inputs_hash "$name $*" "${file_list[@]}")
+  if [[ "${REPRODUCE_FORCE:-0}" != 1 && -f "$stamps/$name" && "$(cat "$stamps/$name")" == "$h" ]]; then
+    say "$n/$total $title: unchanged, reused"
+    return 0
+  fi
+  say "$n/$total $title"
+  local t0
+  t0=$(date +%s)
+  rm -f "$stamps/$name"
+  "$@"
+  echo "$h" > "$stamps/$name"
+  echo "$(( $(date +%s) - t0 ))" > "$stamps/$name.seconds"
+  say "      $title: $(( $(date +%s) - t0 )) s"
+}
 
-echo "[reproduce] 4/4 free slip of the training objects at their openings -> $out/slip_<id>.json, .csv"
-for id in train_a train_b; do
-  n=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['opening_units'])" "$out/gridsearch_$id.json")
-  "$slipsim" slip --object "$id" --open "$n" --seconds 7 --json --csv "$out/slip_$id.csv" > "$out/slip_$id.json"
-done
+models() {
+  "$slipsim" inspect "$root/assets/robots/ur5/ur5.urdf" --json > "$out/ur5_inspect.json"
+  "$slipsim" objects --json > "$out/objects.json"
+}
 
-python3 - "$out" <<'PY'
-import json, sys, os
-out = sys.argv[1]
-print("\nobject     opening  t90 [s]  t180 [s]")
-times = []
-for id in ["train_a", "train_b", "object_3", "object_4", "object_5", "object_6", "object_7", "object_8"]:
-    g = json.load(open(os.path.join(out, f"gridsearch_{id}.json")))
-    f = lambda v: "never" if v is None else f"{v:.2f}"
-    print(f"{id:<10} {str(g['opening_units']):>7}  {f(g['time_to_90_s']):>7}  {f(g['time_to_180_s']):>8}")
-    if id.startswith("train") and g["time_to_180_s"] is not None:
-        times.append(g["time_to_180_s"])
-if times:
-    print(f"training objects: mean time to 180 deg {sum(times) / len(times):.2f} s (paper: about 4 s)")
-hold = json.load(open(os.path.join(out, "basics_arm_hold.json")))
-print(f"arm hold scene: {hold['real_time_factor']:.1f}x real time, object turned "
-      f"{hold['objects'][0]['rotation_in_grasp_deg']:.2f} deg in the grasp")
-PY
-echo "[reproduce] done; the DPM, controllers and report come with later issues"
+gridsearch() {
+  mkdir -p "$out/gridsearch"
+  local running=0
+  for id in "${objects[@]}"; do
+    "$slipsim" gridsearch --object "$id" --json > "$out/gridsearch/$id.json" &
+    running=$((running + 1))
+    if (( running >= jobs )); then wait -n; running=$((running - 1)); fi
+  done
+  wait
+}
+
+collect() {
+  "$slipsim" collect --out "$out/dataset.h5" --demos "$demos" --objects train_a,train_b --seed "$seed" \
+    --jobs "$jobs"
+}
+
+train() {
+  "$slipsim" train --data "$out/dataset.h5" --out "$out/model.pt" --seed "$seed" --json > "$out/training.json"
+}
+
+analyze() {
+  rm -rf "$out/analysis"
+  "$slipsim" analyze --model "$out/model.pt" --data "$out/dataset.h5" --out "$out/analysis" --passes 500
+}
+
+evaluate() {
+  mkdir -p "$out/evaluation"
+  "$slipsim" evaluate --model "$out/model.pt" --objects all --trials "$trials" --target-deg 90 \
+    --baselines --seed "$seed" --jobs "$jobs" --json > "$out/evaluation/stopping.json"
+  "$slipsim" evaluate --model "$out/model.pt" --objects train_b,object_3 --trials 3 --target-deg 90 \
+    --lookahead-sweep --seed "$seed" --jobs "$jobs" --json > "$out/evaluation/lookahead_sweep.json"
+}
+
+dynamic() {
+  mkdir -p "$out/dynamic"
+  for scene in "$root"/scenes/dynamic/*.yaml; do
+    local stem
+    stem=$(basename "$scene" .yaml)
+    "$slipsim" run "$scene" --set "controller.params.model=$out/model.pt" --json \
+      --csv "$out/dynamic/$stem.csv" > "$out/dynamic/$stem.json"
+  done
+  "$slipsim" bench --model "$out/model.pt" --json > "$out/bench.json"
+}
+
+strips() {
+  mkdir -p "$out/strips"
+  for scene in "$root/scenes/stop/stop_train_b.yaml" "$root"/scenes/dynamic/*.yaml; do
+    local stem
+    stem=$(basename "$scene" .yaml)
+    "$slipsim" render "$scene" --set "controller.params.model=$out/model.pt" --out "$out/strips/$stem" \
+      --fps 10 --width 640 --height 480 --frames-strip 6 > /dev/null
+  done
+}
+
+make_report() {
+  "$py" "$root/tools/report/make_report.py" --results "$out" --out "$report" --slipsim "$slipsim" \
+    --seed "$seed" --root "$root"
+}
+
+step 1 "inspect the UR5, list the objects" models "$root/assets" -- models
+step 2 "grid search of the opening, 8 objects" gridsearch "$root/assets/objects" -- gridsearch
+step 3 "collect $demos demonstrations (seed $seed)" collect "$root/assets" -- collect
+step 4 "train the DPM" train "$out/dataset.h5" -- train
+step 5 "analyze the DPM on the test split (500 MC passes)" analyze "$out/model.pt $out/dataset.h5" -- analyze
+step 6 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines, lookahead sweep" evaluate \
+  "$out/model.pt $root/assets/objects" -- evaluate
+step 7 "dynamic experiments and the headless benchmark" dynamic "$out/model.pt $root/scenes" -- dynamic
+step 8 "frame strips of the experiments (headless EGL)" strips "$out/model.pt $root/scenes $root/assets" -- strips
+say "9/$total report"
+make_report
+say "done in $(( $(date +%s) - t_start )) s: $report/index.html"
