@@ -53,6 +53,9 @@ class Controller {
   /// Cyclic: every 1 / rate_hz s. Must not allocate, block or throw; on trouble returns a safe command.
   virtual Command Step(const Observation& obs) noexcept = 0;
   virtual const ControllerTelemetry& Telemetry() const noexcept { return telemetry_; }
+  /// Changes one parameter while running (a scene's timed event), between ticks, without a reset.
+  /// Returns false for a key it cannot change at run time; throws ConfigError for a bad value.
+  virtual bool SetParameter(const std::string& /*key*/, const std::string& /*value*/) { return false; }
 
  protected:
   ControllerTelemetry telemetry_;

@@ -18,7 +18,14 @@ std::string Describe(const std::string& source, const std::string& key) {
 ControllerParams::ControllerParams(std::map<std::string, std::string> values, std::string source)
     : values_(std::move(values)), source_(std::move(source)) {}
 
-void ControllerParams::Set(const std::string& key, const std::string& value) { values_[key] = value; }
+void ControllerParams::Set(const std::string& key, const std::string& value) {
+  values_[key] = value;
+  offered_.erase(key);
+}
+
+void ControllerParams::Offer(const std::string& key, const std::string& value) {
+  if (values_.emplace(key, value).second) offered_.insert(key);
+}
 
 void ControllerParams::SetFromAssignment(const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -78,7 +85,7 @@ std::string ControllerParams::Text(const std::string& key, const std::string& fa
 
 void ControllerParams::RejectUnread(const std::string& controller) const {
   for (const auto& [key, value] : values_)
-    if (!read_.count(key))
+    if (!read_.count(key) && !offered_.count(key))
       throw ConfigError(source_ + ": unknown parameter '" + key + "' for controller '" + controller + "'");
 }
 

@@ -16,6 +16,9 @@ class ControllerParams {
 
   /// Adds or replaces one value (later sources override earlier ones).
   void Set(const std::string& key, const std::string& value);
+  /// Offers a task value (the scene's target, opening, slope) that a controller may read or ignore:
+  /// never replaces a value already set, and is exempt from RejectUnread.
+  void Offer(const std::string& key, const std::string& value);
   /// Parses "key=value"; throws ConfigError on a missing '='.
   void SetFromAssignment(const std::string& assignment);
 
@@ -35,6 +38,7 @@ class ControllerParams {
   const std::string* Find(const std::string& key) const;
   std::map<std::string, std::string> values_;
   std::string source_ = "parameters";
+  std::set<std::string> offered_;
   mutable std::set<std::string> read_;
 };
 
