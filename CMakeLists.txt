@@ -18,5 +18,6 @@ target_compile_definitions(slip_options INTERFACE
 
 enable_testing()
 add_subdirectory(engine)
+add_subdirectory(controllers)
 add_subdirectory(tools)
 add_subdirectory(tests)

@@ -1,0 +1,30 @@
+#include "controllers/builtin_controllers.h"
+
+#include "controllers/dpm_stopper/dpm_stopper.h"
+#include "controllers/keyboard/keyboard_controller.h"
+#include "controllers/oracle_stopper/oracle_stopper.h"
+#include "controllers/timed_stopper/timed_stopper.h"
+
+namespace slip {
+
+void RegisterBuiltinControllers(ControllerRegistry& r) {
+  r.Register("dpm_stopper", "the paper's fc(v, l): close when the DPM's v[l] >= target (needs model=FILE)",
+             MakeDpmStopper);
+  r.Register("timed_stopper", "open-loop baseline: close a calibrated time after the slope (close_after_s)",
+             MakeTimedStopper);
+  r.Register("oracle_stopper", "ORACLE upper bound: reads the true angle, closes when it will reach the target",
+             MakeOracleStopper);
+  r.Register("keyboard", "a person's controller for the viewer (queued open/close/turn/slope events)",
+             MakeKeyboardController);
+}
+
+const ControllerRegistry& BuiltinControllers() {
+  static const ControllerRegistry registry = [] {
+    ControllerRegistry r;
+    RegisterBuiltinControllers(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace slip

@@ -1,0 +1,49 @@
+#pragma once
+// dpm_stopper: the paper's controller fc(v, l). Every fresh tactile frame goes into the DPM's
+// window; with dropout off the model predicts the object's angle v[0..19] for the next 20 frames
+// (10 ms each). The grasp is valid once `validation_frames` consecutive predictions v[l] stay below
+// `validation_deg` (90 deg); after the slope the gripper closes as soon as v[l] >= target.
+// l (`lookahead`, default 19) trades latency compensation (small l: overshoot) against undershoot.
+// Optionally (`belief_passes` > 0) the MC-dropout 95 % band is published for the viewer.
+
+#include <memory>
+
+#include "controllers/common/stopper.h"
+#include "engine/dpm/dpm_predictor.h"
+
+namespace slip {
+
+struct DpmStopperConfig {
+  StopperConfig stopper;
+  int lookahead = kDpmHorizon - 1;          ///< l in 0..19
+  double validation = 90.0 * M_PI / 180.0;  ///< [rad] predictions below this validate the grasp
+  int belief_passes = 0;                    ///< MC-dropout passes per frame for the band (0 = none)
+};
+
+class DpmStopper final : public Stopper {
+ public:
+  DpmStopper(std::shared_ptr<const DpmModel> model, const DpmStopperConfig& config);
+  /// `lookahead` and `target_deg` at run time.
+  bool SetParameter(const std::string& key, const std::string& value) override;
+  int lookahead() const { return lookahead_; }
+
+ protected:
+  void ResetEstimator(const RobotDescription& robot, const Observation& first) override;
+  void Update(const Observation& obs) noexcept override;
+  bool FrameValid(const Observation& obs) const noexcept override;
+  bool ShouldStop(const Observation& obs) const noexcept override;
+
+ private:
+  DpmPredictor predictor_;
+  int lookahead_;
+  double validation_;
+  int belief_passes_;
+  std::uint64_t frames_ = 0;    // frames pushed (MC seed)
+  bool predicted_ = false;      // a prediction of the current window exists
+};
+
+/// Reads `model` (a model file from `slipsim train`; required), `lookahead`, `validation_deg`,
+/// `belief_passes` and the stopper keys.
+std::unique_ptr<Controller> MakeDpmStopper(const ControllerParams& params);
+
+}  // namespace slip
