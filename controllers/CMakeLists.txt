@@ -2,10 +2,13 @@
 # engine/core (and engine/dpm for the learned ones), never engine/sim.
 add_library(slip_controllers
   builtin_controllers.cpp
+  centrifugal_whip/centrifugal_whip_controller.cpp
   common/grasp_procedure.cpp
   common/stopper.cpp
   dpm_stopper/dpm_model_cache.cpp
   dpm_stopper/dpm_stopper.cpp
+  dynamic_common/in_hand_estimator.cpp
+  hold_orientation/hold_orientation_controller.cpp
   keyboard/keyboard_controller.cpp
   oracle_stopper/oracle_stopper.cpp
   timed_stopper/timed_stopper.cpp

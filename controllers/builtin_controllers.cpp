@@ -1,6 +1,8 @@
 #include "controllers/builtin_controllers.h"
 
+#include "controllers/centrifugal_whip/centrifugal_whip_controller.h"
 #include "controllers/dpm_stopper/dpm_stopper.h"
+#include "controllers/hold_orientation/hold_orientation_controller.h"
 #include "controllers/keyboard/keyboard_controller.h"
 #include "controllers/oracle_stopper/oracle_stopper.h"
 #include "controllers/timed_stopper/timed_stopper.h"
@@ -16,6 +18,10 @@ void RegisterBuiltinControllers(ControllerRegistry& r) {
              MakeOracleStopper);
   r.Register("keyboard", "a person's controller for the viewer (queued open/close/turn/slope events)",
              MakeKeyboardController);
+  r.Register("hold_orientation", "dynamic (a): the wrist turns, the grip regulates slip to keep the world orientation",
+             MakeHoldOrientation);
+  r.Register("centrifugal_whip", "dynamic (b): a fast base swing turns the object to the target, no wrist rotation",
+             MakeCentrifugalWhip);
 }
 
 const ControllerRegistry& BuiltinControllers() {

@@ -1,0 +1,110 @@
+#include "controllers/centrifugal_whip/centrifugal_whip_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slip {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+}  // namespace
+
+CentrifugalWhipConfig CentrifugalWhipFromParams(const ControllerParams& p) {
+  CentrifugalWhipConfig c;
+  c.estimator = InHandEstimatorFromParams(p, "centrifugal_whip");
+  c.grasp = GraspProcedureConfig::FromParams(p);
+  c.grasp.slope = 0.0;  // no initial slope (a scene's slope_deg is ignored): the arm's motion starts the slip
+  c.validation = p.Number("validation_deg", 90.0, 0.0, 180.0) * kDeg - c.estimator.convention_slope;
+  c.target = p.Number("target_deg", c.target / kDeg, 10.0, 170.0) * kDeg;
+  c.joint = p.Integer("joint", c.joint, 0, 2);
+  c.swing = p.Number("swing_deg", c.swing / kDeg, -700.0, 700.0) * kDeg;
+  c.extra_grip_units = p.Integer("extra_grip_units", c.extra_grip_units, -10, 10);
+  c.grasp.open_units = std::max(0, c.grasp.open_units - c.extra_grip_units);
+  return c;
+}
+
+CentrifugalWhipController::CentrifugalWhipController(const CentrifugalWhipConfig& config)
+    : config_(config), estimator_(config.estimator) {}
+
+ControllerInfo CentrifugalWhipController::Info() const { return {"centrifugal_whip", 100.0, config_.estimator.oracle}; }
+
+void CentrifugalWhipController::Reset(const RobotDescription& robot, const Observation& first) {
+  robot_ = robot;
+  estimator_.Reset(first);
+  grasp_.Reset(config_.grasp, first);
+  stage_ = Stage::kGrasp;
+  start_ = hold_ = first.joint_positions;
+  braking_ = false;
+  telemetry_ = ControllerTelemetry{};
+  telemetry_.phase = grasp_.phase_name();
+  telemetry_.target = config_.target;
+}
+
+Command CentrifugalWhipController::Brake(const Observation& obs) noexcept {
+  // stop where the servo's acceleration limit can: q + v |v| / (2 a), once, then hold there
+  if (!braking_) {
+    braking_ = true;
+    hold_ = obs.joint_positions;
+    const double a = robot_.joint_acceleration_limit;
+    for (int j = 0; j < kArmJoints; ++j) hold_[j] += obs.joint_velocities[j] * std::abs(obs.joint_velocities[j]) / (2.0 * a);
+  }
+  Command c;
+  c.arm_mode = ArmMode::kServoJoints;
+  c.joint_targets = hold_;
+  return c;
+}
+
+Command CentrifugalWhipController::Step(const Observation& obs) noexcept {
+  estimator_.Update(obs);
+  if (estimator_.Ready()) {
+    telemetry_.estimate = estimator_.Current() + obs.tool_rotation;
+    telemetry_.has_prediction = true;
+    for (int k = 0; k < kPredictionHorizon; ++k) telemetry_.prediction[k] = estimator_.prediction()[k];
+  }
+  Command c;
+  switch (stage_) {
+    case Stage::kGrasp:
+      c = grasp_.Step(obs, estimator_.Ready() && estimator_.Current() < config_.validation);
+      telemetry_.phase = grasp_.phase_name();
+      if (grasp_.slipping()) {
+        stage_ = Stage::kWhip;
+        start_ = obs.joint_positions;
+      }
+      break;
+    case Stage::kWhip: {
+      telemetry_.phase = "whip";
+      // the swinging joint runs to its end at the servo's speed and acceleration limits
+      c.arm_mode = ArmMode::kServoJoints;
+      c.joint_targets = start_;
+      const double end = start_[config_.joint] + config_.swing;
+      const double q = obs.joint_positions[config_.joint];
+      c.joint_targets[config_.joint] = end;
+      const bool reached = estimator_.Ready() && estimator_.Ahead() >= config_.target;
+      const bool swing_over = std::abs(q - end) < 0.5 * kDeg;
+      if (reached || swing_over) {
+        // close with full force and brake
+        stage_ = reached ? Stage::kStopped : Stage::kMissed;
+        telemetry_.stop_time = obs.time;
+        c = Brake(obs);
+        c.gripper_write = true;
+        c.gripper_position = 255;
+        c.gripper_speed = 255;
+        c.gripper_force = 255;
+      }
+      break;
+    }
+    case Stage::kStopped:
+    case Stage::kMissed:
+      telemetry_.phase = stage_ == Stage::kStopped ? "stopped" : "missed";
+      c = Brake(obs);
+      break;
+  }
+  return c;
+}
+
+std::unique_ptr<Controller> MakeCentrifugalWhip(const ControllerParams& params) {
+  return std::make_unique<CentrifugalWhipController>(CentrifugalWhipFromParams(params));
+}
+
+}  // namespace slip

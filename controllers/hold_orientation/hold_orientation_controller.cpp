@@ -1,0 +1,144 @@
+#include "controllers/hold_orientation/hold_orientation_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slip {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+}  // namespace
+
+HoldOrientationConfig HoldOrientationFromParams(const ControllerParams& p) {
+  HoldOrientationConfig c;
+  c.estimator = InHandEstimatorFromParams(p, "hold_orientation");
+  c.grasp = GraspProcedureConfig::FromParams(p);
+  c.validation = p.Number("validation_deg", 90.0, 0.0, 180.0) * kDeg - c.estimator.convention_slope;
+  c.hold_tilt = p.Number("hold_tilt_deg", c.hold_tilt / kDeg, 5.0, 120.0) * kDeg;
+  c.turn = p.Number("turn_deg", c.turn / kDeg, 0.0, 170.0) * kDeg;
+  c.turn_rate = p.Number("turn_rate_deg_s", c.turn_rate / kDeg, 1.0, 57.0) * kDeg;
+  c.kp = p.Number("kp_units_per_deg", c.kp, 0.0, 20.0);
+  c.ki = p.Number("ki_units_per_deg_s", c.ki, 0.0, 100.0);
+  c.grip_range = p.Integer("grip_range_units", c.grip_range, 0, 60);
+  c.final_hold = p.Number("final_hold_s", c.final_hold, 0.0, 10.0);
+  return c;
+}
+
+HoldOrientationController::HoldOrientationController(const HoldOrientationConfig& config)
+    : config_(config), estimator_(config.estimator) {}
+
+ControllerInfo HoldOrientationController::Info() const { return {"hold_orientation", 100.0, config_.estimator.oracle}; }
+
+void HoldOrientationController::Reset(const RobotDescription&, const Observation& first) {
+  estimator_.Reset(first);
+  grasp_.Reset(config_.grasp, first);
+  stage_ = Stage::kGrasp;
+  since_ = first.time;
+  tool_start_ = tool_command_ = 0.0;
+  integral_ = 0.0;
+  position_ = 0;
+  telemetry_ = ControllerTelemetry{};
+  telemetry_.phase = grasp_.phase_name();
+  telemetry_.target = config_.hold_tilt;
+}
+
+double HoldOrientationController::WorldTilt(const Observation& obs, double in_hand) const noexcept {
+  // world tilt about the grasp axis = in-hand angle + the tool's rotation (RTDE TCP pose)
+  return in_hand + obs.tool_rotation;
+}
+
+Command HoldOrientationController::Regulate(const Observation& obs) noexcept {
+  const double t = obs.time - since_;
+  const double dt = 1.0 / Info().rate_hz;
+  // the wrist turns against the slip direction at a steady rate
+  const double turned = std::min(config_.turn, config_.turn_rate * t);
+  tool_command_ = tool_start_ - turned;
+  // predicted world tilt at the decision step: the DPM's in-hand angle ahead + where the tool will be
+  const double ahead = estimator_.config().lookahead + 1;
+  const double tool_ahead = obs.tool_rotation - (turned < config_.turn ? config_.turn_rate * ahead * estimator_.step_period() : 0.0);
+  const double error = (estimator_.Ahead() + tool_ahead - config_.hold_tilt) / kDeg;  // [deg], + = ahead
+  const int open = grasp_.open_position();
+  const int lo = std::max(0, open - config_.grip_range), hi = std::min<int>(grasp_.grasp_position(), open + config_.grip_range);
+  const double unclamped = open + config_.kp * error + config_.ki * (integral_ + error * dt);
+  // anti-windup: integrate only while the register is not pinned at a limit in the error's direction
+  if ((unclamped < hi || error < 0.0) && (unclamped > lo || error > 0.0)) integral_ += error * dt;
+  const int position = std::clamp(static_cast<int>(std::lround(open + config_.kp * error + config_.ki * integral_)), lo, hi);
+  Command c;
+  c.arm_mode = ArmMode::kToolRotation;
+  c.tool_rotation = tool_command_;
+  if (position != position_) {
+    position_ = position;
+    c.gripper_write = true;
+    c.gripper_position = static_cast<std::uint8_t>(position);
+    c.gripper_speed = 0;
+    c.gripper_force = 255;
+  }
+  if (turned >= config_.turn && obs.tool_rotation <= tool_start_ - config_.turn + 0.5 * kDeg) {
+    // turned all the way: close on the object and stop
+    stage_ = Stage::kLock;
+    since_ = obs.time;
+    c.gripper_write = true;
+    c.gripper_position = 255;
+    c.gripper_speed = 255;
+    c.gripper_force = 255;
+  }
+  return c;
+}
+
+Command HoldOrientationController::Step(const Observation& obs) noexcept {
+  estimator_.Update(obs);
+  telemetry_.estimate = estimator_.Ready() ? WorldTilt(obs, estimator_.Current()) : telemetry_.estimate;
+  if (estimator_.Ready()) {
+    telemetry_.has_prediction = true;
+    for (int k = 0; k < kPredictionHorizon; ++k) telemetry_.prediction[k] = estimator_.prediction()[k];
+  }
+  Command c;
+  switch (stage_) {
+    case Stage::kGrasp:
+      // the paper's procedure; its initial slope starts the slip
+      c = grasp_.Step(obs, estimator_.Ready() && estimator_.Current() < config_.validation);
+      telemetry_.phase = grasp_.phase_name();
+      if (grasp_.slipping()) {
+        stage_ = Stage::kApproach;
+        since_ = obs.time;
+        tool_command_ = config_.grasp.slope;
+      }
+      break;
+    case Stage::kApproach: {
+      c.arm_mode = ArmMode::kToolRotation;
+      c.tool_rotation = tool_command_;
+      // hold begins when the object is predicted to reach phi0 at the decision step
+      if (estimator_.Ready() && WorldTilt(obs, estimator_.Ahead()) >= config_.hold_tilt) {
+        stage_ = Stage::kHold;
+        since_ = obs.time;
+        tool_start_ = tool_command_;
+        integral_ = 0.0;
+        position_ = grasp_.open_position();
+        c = Regulate(obs);
+      }
+      break;
+    }
+    case Stage::kHold:
+      c = Regulate(obs);
+      break;
+    case Stage::kLock:
+      c.arm_mode = ArmMode::kToolRotation;
+      c.tool_rotation = tool_command_;
+      if (obs.time - since_ >= config_.final_hold) stage_ = Stage::kDone;
+      break;
+    case Stage::kDone:
+      c.arm_mode = ArmMode::kToolRotation;
+      c.tool_rotation = tool_command_;
+      break;
+  }
+  static const char* const kPhases[] = {"", "approach", "hold", "lock", "done"};
+  if (stage_ != Stage::kGrasp) telemetry_.phase = kPhases[static_cast<int>(stage_)];
+  return c;
+}
+
+std::unique_ptr<Controller> MakeHoldOrientation(const ControllerParams& params) {
+  return std::make_unique<HoldOrientationController>(HoldOrientationFromParams(params));
+}
+
+}  // namespace slip

@@ -1,0 +1,62 @@
+#pragma once
+// Dynamic experiment (a) of the paper (Fig. 4, top): the wrist turns about the grasp axis while the
+// grip is loosened and tightened so that slip keeps the object at a constant orientation in the world.
+//
+// After the grasp procedure and the 10 deg initial slope the object slips until its estimated world
+// tilt reaches `hold_tilt` (phi0). Then the tool turns steadily by `turn` in the direction that makes
+// the in-hand angle grow (back against the slip, so the DPM stays inside its training range) and a PI
+// law on the gripper position register, around the grid-searched opening, holds the estimated world
+// tilt (DPM in-hand angle + tool rotation from the TCP pose) at phi0: the object falling ahead ->
+// tighten; the gripper dragging it along -> loosen. Then the grip closes and the tool stops.
+
+#include <memory>
+
+#include "controllers/common/grasp_procedure.h"
+#include "controllers/dynamic_common/in_hand_estimator.h"
+#include "engine/core/controller.h"
+
+namespace slip {
+
+struct HoldOrientationConfig {
+  InHandEstimatorConfig estimator;
+  GraspProcedureConfig grasp;               // open_units, slope_deg (10 deg), ...
+  double validation = 80.0 * M_PI / 180.0;   // [rad] in-hand estimates below it validate (the DPM's 90 deg)
+  double hold_tilt = 30.0 * M_PI / 180.0;    // [rad] phi0: the world tilt to keep
+  double turn = 100.0 * M_PI / 180.0;        // [rad] how far the wrist turns while holding
+  double turn_rate = 20.0 * M_PI / 180.0;    // [rad/s]
+  double kp = 0.6;                           // [units/deg] of world-tilt error
+  double ki = 3.0;                           // [units/(deg s)]
+  int grip_range = 10;                       // [units] the law stays within the opening -/+ this
+  double final_hold = 0.5;                   // [s] closed after the turn before "done"
+};
+
+/// Reads every key above (degrees as *_deg, rates as *_deg_s), the estimator's and the grasp's.
+HoldOrientationConfig HoldOrientationFromParams(const ControllerParams& params);
+
+class HoldOrientationController final : public Controller {
+ public:
+  explicit HoldOrientationController(const HoldOrientationConfig& config);
+  ControllerInfo Info() const override;
+  void Reset(const RobotDescription& robot, const Observation& first) override;
+  Command Step(const Observation& obs) noexcept override;
+
+ private:
+  enum class Stage : std::uint8_t { kGrasp, kApproach, kHold, kLock, kDone };
+  Command Regulate(const Observation& obs) noexcept;
+  double WorldTilt(const Observation& obs, double in_hand) const noexcept;
+
+  HoldOrientationConfig config_;
+  InHandEstimator estimator_;
+  GraspProcedure grasp_;
+  Stage stage_ = Stage::kGrasp;
+  double since_ = 0.0;               // [s] start of the current stage
+  double tool_start_ = 0.0;          // [rad] tool rotation when the hold began
+  double tool_command_ = 0.0;        // [rad] latest commanded tool rotation
+  double integral_ = 0.0;            // [deg s] of world-tilt error
+  int position_ = 0;                 // latest written gripper position register
+};
+
+/// The registry's factory: reads the parameters above (estimator=oracle makes an oracle baseline).
+std::unique_ptr<Controller> MakeHoldOrientation(const ControllerParams& params);
+
+}  // namespace slip
