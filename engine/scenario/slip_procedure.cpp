@@ -44,8 +44,22 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
     return r;
   };
 
-  // 1. full grasp with full force while the object is held, then let go
+  // 0. the baseline a user captures before the grasp: the pads touch the object without load
   rig.HoldObject(true);
+  if (p.baseline_frames > 0) {
+    std::array<double, kFrameTaxels> sum{};
+    for (int n = 0; n < p.baseline_frames;) {
+      if (rig.Step() == StepStatus::kFailed) return fail("baseline");
+      if (!rig.tactile().FrameReady()) continue;
+      for (int i = 0; i < kFrameTaxels; ++i) sum[i] += rig.tactile().frame().s[i];
+      r.baseline.time = rig.tactile().frame().time;
+      ++n;
+    }
+    for (int i = 0; i < kFrameTaxels; ++i)
+      r.baseline.s[i] = static_cast<uint16_t>(std::lround(sum[i] / p.baseline_frames));
+  }
+
+  // 1. full grasp with full force while the object is held, then let go
   if (p.grip_force) {
     rig.CommandGripperForce(*p.grip_force);
   } else {

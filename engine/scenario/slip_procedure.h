@@ -22,6 +22,8 @@ struct SlipProcedureConfig {
   bool stop_past_180 = false;            // end as soon as the object has turned more than 180 deg
   double settle = 0.3;                   // after each gripper command [s]
   int validation_frames = 5;             // consecutive tactile frames with both pads in contact
+  int baseline_frames = 0;               // frames averaged into SlipResult::baseline before the grasp
+                                         // closes (no load on the pads); 0 = no baseline, no extra time
 };
 
 /// One tactile frame's worth of record (100 Hz).
@@ -44,6 +46,8 @@ struct SlipResult {
   uint8_t commanded_position = 0;        // what "open n" wrote
   std::array<double, 2> force_at_slope{};  // pad forces when the slope started [N]
   bool validated = false;                // both pads felt the object before the slope
+  TactileFrame baseline;                 // open-gripper baseline (baseline_frames > 0): the rounded mean
+                                         // [counts] of those frames, d = 0, time = the last one's [s]
   bool failed = false;
   std::string failure;
   PivotQuantities pivot;

@@ -6,10 +6,13 @@
 #include <iostream>
 
 #include "engine/core/config_error.h"
+#include "tools/slipsim/analyze_command.h"
+#include "tools/slipsim/collect_command.h"
 #include "tools/slipsim/inspect_command.h"
 #include "tools/slipsim/objects_command.h"
 #include "tools/slipsim/run_command.h"
 #include "tools/slipsim/slip_command.h"
+#include "tools/slipsim/train_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"slipsim: simulate, learn and control in-hand slip (UR5 + Robotiq 2F-85 with tactile fingertips)"};
@@ -20,6 +23,9 @@ int main(int argc, char** argv) {
   slip::cli::AddObjectsCommand(app);
   slip::cli::AddSlipCommand(app);
   slip::cli::AddGridSearchCommand(app);
+  slip::cli::AddCollectCommand(app);
+  slip::cli::AddTrainCommand(app);
+  slip::cli::AddAnalyzeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

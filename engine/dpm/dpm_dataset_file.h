@@ -1,0 +1,34 @@
+#pragma once
+// The demonstrations file (HDF5, layout in README "Datasets and the DPM"):
+//   /            attrs format = "slipsim-dpm-dataset", format_version, frame_rate_hz, collect_seed,
+//                      objects (comma-separated), demos, generator
+//   /demos/NNNN  one group per demonstration, in collect order:
+//                datasets static_frames uint16 [N,56], dynamic_frames int16 [N,2], label_angle f64 [N] [rad],
+//                true_angle f64 [N] [rad], time f64 [N] [s], baseline uint16 [56];
+//                attrs object, opening_units, seed, grasp_offset_m, object_tilt_rad, friction_scale,
+//                baseline_spread_counts, time_to_180_s
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/dpm/dpm_demonstration.h"
+
+namespace slip {
+
+constexpr int kDpmDatasetFormatVersion = 1;
+
+struct DpmDataset {
+  double frame_rate_hz = 100.0;        // [Hz]
+  uint64_t collect_seed = 0;
+  std::vector<DpmDemonstration> demos;
+};
+
+/// Writes (replacing) `path`. Throws ConfigError("<path>: ...") when it cannot be written.
+void WriteDpmDataset(const std::string& path, const DpmDataset& dataset);
+
+/// Reads `path`; throws ConfigError("<path>: ...") for a missing or corrupt file, a wrong format or
+/// version, or a demonstration whose datasets disagree in length.
+DpmDataset ReadDpmDataset(const std::string& path);
+
+}  // namespace slip

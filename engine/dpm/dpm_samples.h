@@ -1,0 +1,70 @@
+#pragma once
+// Training examples from demonstrations (SPEC.md section 1, Data): windows of the past kDpmWindow frames
+// -> the label angles of the next kDpmHorizon frames, never crossing a demonstration; balancing by 1 deg
+// bins; a 70/20/10 split by demonstration; normalization statistics from the training split only.
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/dpm/dpm_dataset_file.h"
+#include "engine/dpm/dpm_model.h"
+
+namespace slip {
+
+/// One example: input frames t-4..t of demo `demo`, targets v[k] = label angle at frame t + k, k = 0..19.
+struct DpmSample {
+  int demo = 0;
+  int t = 0;
+  bool operator==(const DpmSample& o) const { return demo == o.demo && t == o.t; }
+};
+
+struct DpmBalanceConfig {
+  double min_angle = 13.0 * M_PI / 180.0;   // drop examples whose v[0] is below this [rad]
+  double max_angle = M_PI;                   // and at or above this [rad]
+  double bin_width = M_PI / 180.0;           // [rad]
+  int cap_per_bin = 200;                     // examples kept per bin at most (seeded choice)
+};
+
+struct DpmSplitConfig {
+  double train = 0.7, validation = 0.2;      // shares of the demonstrations (test: the rest)
+};
+
+struct DpmSplit {
+  std::vector<int> train_demos, validation_demos, test_demos;  // demo indices, ascending
+  std::vector<DpmSample> train, validation, test;             // examples of those demos
+};
+
+/// Every window of every demonstration: t from kDpmWindow - 1 to frames - kDpmHorizon (inclusive).
+std::vector<DpmSample> DpmAllWindows(const DpmDataset& dataset);
+
+/// Drops examples outside [min_angle, max_angle) by v[0] (the label at t) and keeps at most
+/// cap_per_bin per bin, chosen with `seed`. The result is sorted by (demo, t).
+std::vector<DpmSample> DpmBalance(const DpmDataset& dataset, const std::vector<DpmSample>& samples,
+                                  const DpmBalanceConfig& config, uint64_t seed);
+
+/// Assigns whole demonstrations to train / validation / test (seeded shuffle per object, so each
+/// split holds both objects in proportion), then the examples follow their demonstration.
+DpmSplit DpmSplitByDemo(const DpmDataset& dataset, const std::vector<DpmSample>& samples,
+                        const DpmSplitConfig& config, uint64_t seed);
+
+/// Per-frame features (DpmFrameFeatures against each demo's baseline), computed once per dataset.
+class DpmFeatureTable {
+ public:
+  explicit DpmFeatureTable(const DpmDataset& dataset);
+  const float* Frame(int demo, int t) const { return &features_[demo][static_cast<size_t>(t) * kDpmFeatures]; }
+
+ private:
+  std::vector<std::vector<float>> features_;
+};
+
+/// Mean and standard deviation (floored at 1 count / 1e-3 rad) of the inputs and targets of `train`.
+DpmNormalization DpmComputeNormalization(const DpmDataset& dataset, const DpmFeatureTable& features,
+                                         const std::vector<DpmSample>& train);
+
+/// The normalized input of one example, frame-major: out[t * kDpmFeatures + f], kDpmWindow frames.
+void DpmWindowInput(const DpmFeatureTable& features, const DpmSample& sample, const DpmNormalization& n, float* out);
+
+/// The targets of one example [rad]: label (training) or true angle (evaluation), k = 0..kDpmHorizon-1.
+void DpmWindowTargets(const DpmDataset& dataset, const DpmSample& sample, bool true_angle, double* out);
+
+}  // namespace slip

@@ -1,0 +1,184 @@
+#include "engine/dpm/dpm_training.h"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "engine/core/config_error.h"
+#include "engine/dpm/dpm_forward.h"
+#include "engine/dpm/dpm_model_file.h"
+#include "engine/dpm/dpm_torch_net.h"
+
+namespace slip {
+namespace {
+
+// inputs [N, T, F] and normalized label targets [N, H] of a list of examples
+void BuildTensors(const DpmDataset& ds, const DpmFeatureTable& features, const std::vector<DpmSample>& samples,
+                  const DpmNormalization& n, torch::Tensor& x, torch::Tensor& y) {
+  const int64_t count = static_cast<int64_t>(samples.size());
+  x = torch::empty({count, kDpmWindow, kDpmFeatures}, torch::kFloat32);
+  y = torch::empty({count, kDpmHorizon}, torch::kFloat32);
+  float* xp = x.data_ptr<float>();
+  float* yp = y.data_ptr<float>();
+  double targets[kDpmHorizon];
+  for (int64_t i = 0; i < count; ++i) {
+    DpmWindowInput(features, samples[i], n, xp + i * kDpmWindow * kDpmFeatures);
+    DpmWindowTargets(ds, samples[i], false, targets);
+    for (int k = 0; k < kDpmHorizon; ++k)
+      yp[i * kDpmHorizon + k] = static_cast<float>((targets[k] - n.target_mean) / n.target_scale);
+  }
+}
+
+double Loss(DpmNet& net, const torch::Tensor& x, const torch::Tensor& y) {
+  torch::NoGradGuard no_grad;
+  net->eval();
+  double sum = 0.0;
+  const int64_t n = x.size(0);
+  for (int64_t i = 0; i < n; i += 4096) {
+    const int64_t e = std::min(n, i + 4096);
+    sum += torch::mse_loss(net->forward(x.slice(0, i, e)), y.slice(0, i, e), torch::Reduction::Sum).item<double>();
+  }
+  return n > 0 ? sum / (static_cast<double>(n) * kDpmHorizon) : 0.0;
+}
+
+}  // namespace
+
+DpmPreparedData PrepareDpmData(const DpmDataset& dataset, const DpmDataConfig& c) {
+  DpmPreparedData d;
+  const std::vector<DpmSample> all = DpmAllWindows(dataset);
+  d.windows = static_cast<int>(all.size());
+  d.balanced = DpmBalance(dataset, all, c.balance, c.seed);
+  d.split = DpmSplitByDemo(dataset, d.balanced, c.split, c.seed ^ 0x5bd1e995ULL);
+  return d;
+}
+
+double DpmEvaluateLoss(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
+                       const std::vector<DpmSample>& samples, double* rmse) {
+  DpmForward forward(model, 1);
+  Eigen::MatrixXf window(kDpmFeatures, kDpmWindow);
+  std::array<double, kDpmHorizon> pred{};
+  double targets[kDpmHorizon];
+  double sum = 0.0;
+  for (const DpmSample& s : samples) {
+    DpmWindowInput(features, s, model.normalization, window.data());
+    forward.RunTrunk(window);
+    forward.Deterministic(pred);
+    DpmWindowTargets(dataset, s, false, targets);
+    for (int k = 0; k < kDpmHorizon; ++k) sum += (pred[k] - targets[k]) * (pred[k] - targets[k]);
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(samples.size()) * kDpmHorizon);
+  if (rmse) *rmse = std::sqrt(sum / n);
+  return sum / n / (model.normalization.target_scale * model.normalization.target_scale);
+}
+
+DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
+                        const std::function<void(const DpmEpochReport&, int, int)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  torch::set_num_threads(c.threads > 0 ? c.threads : std::max(1u, std::thread::hardware_concurrency()));
+  torch::manual_seed(c.seed);
+
+  // 1. examples, split by demonstration, normalization from the training split
+  DpmTrainResult result;
+  result.data = PrepareDpmData(dataset, c.data);
+  const DpmSplit& split = result.data.split;
+  if (split.train.empty() || split.validation.empty())
+    throw ConfigError(fmt::format("dataset: {} training and {} validation examples after balancing and split; "
+                                  "collect more demonstrations",
+                                  split.train.size(), split.validation.size()));
+  const DpmFeatureTable features(dataset);
+  DpmModel& model = result.model;
+  model.architecture = c.architecture;
+  model.frame_rate_hz = dataset.frame_rate_hz;
+  model.normalization = DpmComputeNormalization(dataset, features, split.train);
+  torch::Tensor xt, yt, xv, yv;
+  BuildTensors(dataset, features, split.train, model.normalization, xt, yt);
+  BuildTensors(dataset, features, split.validation, model.normalization, xv, yv);
+
+  // 2. Adam on minibatches, early stopping on the validation loss
+  DpmNet net(c.architecture);
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(c.learning_rate));
+  const int64_t n = xt.size(0);
+  const int batches = static_cast<int>((n + c.batch_size - 1) / c.batch_size);
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<torch::Tensor> best_params;
+  int since_best = 0;
+  for (int epoch = 1; epoch <= c.max_epochs; ++epoch) {
+    net->train();
+    const torch::Tensor order = torch::randperm(n, torch::kLong);
+    DpmEpochReport rep;
+    rep.epoch = epoch;
+    rep.epochs = c.max_epochs;
+    double sum = 0.0;
+    for (int b = 0; b < batches; ++b) {
+      const torch::Tensor idx = order.slice(0, int64_t{b} * c.batch_size, std::min(n, int64_t{b + 1} * c.batch_size));
+      optimizer.zero_grad();
+      const torch::Tensor loss = torch::mse_loss(net->forward(xt.index_select(0, idx)), yt.index_select(0, idx));
+      loss.backward();
+      optimizer.step();
+      sum += loss.item<double>() * static_cast<double>(idx.size(0));
+      rep.train_loss = sum / static_cast<double>(std::min(n, int64_t{b + 1} * c.batch_size));
+      rep.seconds = elapsed();
+      if (progress && b + 1 < batches) progress(rep, b + 1, batches);
+    }
+    rep.validation_loss = Loss(net, xv, yv);
+    rep.validation_rmse = std::sqrt(rep.validation_loss) * model.normalization.target_scale;
+    rep.best = rep.validation_loss < best;
+    rep.seconds = elapsed();
+    if (rep.best) {
+      best = rep.validation_loss;
+      result.best_epoch = epoch;
+      since_best = 0;
+      best_params.clear();
+      for (const torch::Tensor& p : net->parameters()) best_params.push_back(p.detach().clone());
+    } else {
+      ++since_best;
+    }
+    result.epochs.push_back(rep);
+    if (progress) progress(rep, batches, batches);
+    if (since_best >= c.patience) break;
+    if (c.max_seconds > 0.0 && rep.seconds >= c.max_seconds) break;
+  }
+
+  // 3. the best weights into the model, with the record of how it was trained
+  {
+    torch::NoGradGuard no_grad;
+    auto params = net->parameters();
+    for (size_t k = 0; k < params.size(); ++k) params[k].copy_(best_params[k]);
+  }
+  ExportDpmWeights(net, model);
+  const DpmEpochReport& b = result.epochs[result.best_epoch - 1];
+  nlohmann::json training{{"data_seed", c.data.seed},
+                          {"train_share", c.data.split.train},
+                          {"validation_share", c.data.split.validation},
+                          {"balance",
+                           {{"min_angle_rad", c.data.balance.min_angle},
+                            {"max_angle_rad", c.data.balance.max_angle},
+                            {"bin_width_rad", c.data.balance.bin_width},
+                            {"cap_per_bin", c.data.balance.cap_per_bin}}},
+                          {"dataset_demos", dataset.demos.size()},
+                          {"dataset_collect_seed", dataset.collect_seed},
+                          {"windows", result.data.windows},
+                          {"balanced", result.data.balanced.size()},
+                          {"train_examples", split.train.size()},
+                          {"validation_examples", split.validation.size()},
+                          {"test_examples", split.test.size()},
+                          {"train_demos", split.train_demos},
+                          {"validation_demos", split.validation_demos},
+                          {"test_demos", split.test_demos},
+                          {"learning_rate", c.learning_rate},
+                          {"batch_size", c.batch_size},
+                          {"seed", c.seed},
+                          {"epochs_run", result.epochs.size()},
+                          {"best_epoch", result.best_epoch},
+                          {"best_validation_loss", b.validation_loss},
+                          {"best_validation_rmse_rad", b.validation_rmse},
+                          {"seconds", elapsed()}};
+  model.metadata_json = nlohmann::json{{"training", training}}.dump();
+  model.metadata_json = DpmModelMetadata(model);
+  return result;
+}
+
+}  // namespace slip

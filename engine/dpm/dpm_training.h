@@ -1,0 +1,68 @@
+#pragma once
+// Training the DPM (SPEC.md section 1, Model): Adam (lr 1e-3), mean squared error on normalized label
+// angles, early stopping on the validation loss (the best epoch's weights are kept).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/dpm/dpm_model.h"
+#include "engine/dpm/dpm_samples.h"
+
+namespace slip {
+
+/// The examples of a dataset as training and analysis both build them (same seeds -> same split).
+struct DpmPreparedData {
+  int windows = 0;                 // every valid window before balancing
+  std::vector<DpmSample> balanced; // after balancing
+  DpmSplit split;
+};
+
+struct DpmDataConfig {
+  DpmBalanceConfig balance;
+  DpmSplitConfig split;
+  uint64_t seed = 1;               // balancing and split
+};
+
+DpmPreparedData PrepareDpmData(const DpmDataset& dataset, const DpmDataConfig& config);
+
+struct DpmTrainConfig {
+  DpmArchitecture architecture;
+  DpmDataConfig data;
+  double learning_rate = 1e-3;     // Adam
+  int batch_size = 128;
+  int max_epochs = 80;
+  int patience = 10;               // epochs without a better validation loss before stopping
+  double max_seconds = 0.0;        // stop after this much training time (0 = no limit) [s]
+  uint64_t seed = 1;               // weight init and batch order
+  int threads = 0;                 // LibTorch intra-op threads (0 = all cores)
+};
+
+struct DpmEpochReport {
+  int epoch = 0;                   // 1-based
+  int epochs = 0;                  // max_epochs
+  double train_loss = 0.0;         // MSE, normalized units (dropout on)
+  double validation_loss = 0.0;    // MSE, normalized units (dropout off)
+  double validation_rmse = 0.0;    // [rad] over all 20 steps
+  bool best = false;
+  double seconds = 0.0;            // since training started [s]
+};
+
+struct DpmTrainResult {
+  DpmModel model;                  // the best epoch's weights, normalization, metadata (incl. "training")
+  std::vector<DpmEpochReport> epochs;
+  int best_epoch = 0;
+  DpmPreparedData data;
+};
+
+/// `progress(report, batch, batches)`: called after each batch (report = the epoch so far) and after
+/// each epoch (batch == batches). Throws ConfigError when the dataset has no training or validation example.
+DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& config,
+                        const std::function<void(const DpmEpochReport&, int, int)>& progress = {});
+
+/// Mean squared error of `model` (dropout off) on `samples`, normalized units, and RMSE [rad].
+double DpmEvaluateLoss(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
+                       const std::vector<DpmSample>& samples, double* rmse = nullptr);
+
+}  // namespace slip
