@@ -1,6 +1,7 @@
 # slip_dpm: the Deep Predictive Model (datasets in HDF5, windowing/balancing, the LibTorch network and its
 # training, MC-dropout analysis) and its allocation-free Eigen inference for controllers.
 add_library(slip_dpm
+  dpm_analysis.cpp
   dpm_collect.cpp
   dpm_dataset_file.cpp
   dpm_demonstration.cpp
