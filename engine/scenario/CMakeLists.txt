@@ -1,6 +1,7 @@
 # slip_scenario: scene files (YAML) and headless scene runs.
 add_library(slip_scenario
   experiment.cpp
+  experiment_scene.cpp
   scene_loader.cpp
   scene_run.cpp
   slip_procedure.cpp

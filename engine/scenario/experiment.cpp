@@ -24,6 +24,21 @@ Experiment::~Experiment() = default;
 void Experiment::Reset(uint64_t seed) {
   // robot, then controller (its Info tells whether the oracle channel is filled), then the loop
   controller_ = registry_.Create(config_.controller, config_.params);
+  // every event's parameters must be changeable at run time (checked on a throwaway instance)
+  if (!config_.events.empty()) {
+    std::unique_ptr<Controller> probe = registry_.Create(config_.controller, config_.params);
+    for (const ExperimentEvent& e : config_.events) {
+      if (e.target && !probe->SetParameter("target_deg", std::to_string(*e.target * 180.0 / M_PI)))
+        throw ConfigError(config_.params.source() + ": event at " + std::to_string(e.time) + " s: controller '" +
+                          config_.controller + "' has no target to change");
+      for (const auto& [key, value] : e.params)
+        if (!probe->SetParameter(key, value))
+          throw ConfigError(config_.params.source() + ": event at " + std::to_string(e.time) + " s: controller '" +
+                            config_.controller + "' cannot change '" + key + "' while running");
+    }
+  }
+  target_ = config_.target;
+  next_event_ = 0;
   SimRobotConfig robot = config_.robot;
   robot.rig.seed = seed;
   robot.oracle = controller_->Info().reads_oracle;
@@ -46,8 +61,21 @@ void Experiment::Reset(uint64_t seed) {
   Record();
 }
 
+void Experiment::ApplyEvents() {
+  // events due by the current time, between ticks (values were checked at Reset)
+  for (; next_event_ < config_.events.size() && config_.events[next_event_].time <= time() + 1e-9; ++next_event_) {
+    const ExperimentEvent& e = config_.events[next_event_];
+    if (e.target) {
+      target_ = *e.target;
+      controller_->SetParameter("target_deg", std::to_string(*e.target * 180.0 / M_PI));
+    }
+    for (const auto& [key, value] : e.params) controller_->SetParameter(key, value);
+  }
+}
+
 bool Experiment::StepControl() {
   if (finished_) return false;
+  ApplyEvents();
   const auto t0 = std::chrono::steady_clock::now();
   const IoStatus status = loop_->Tick();
   wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -107,6 +135,7 @@ ExperimentMetrics Experiment::Metrics() const {
   m.step_latency = loop_->StepLatency();
   m.wall_seconds = wall_seconds_;
   m.stop_time = controller_->Telemetry().stop_time;
+  m.target = target_;
   bool turning = false;
   double turn_angle = 0.0;
   for (const ExperimentSample& s : record_) {
@@ -117,9 +146,10 @@ ExperimentMetrics Experiment::Metrics() const {
       turn_angle = s.angle;
     }
     if (turning) m.max_orientation_drift = std::max(m.max_orientation_drift, std::abs(s.angle - turn_angle));
+    if (m.slip_start_time < 0.0 && std::string(s.phase) == "slip") m.slip_start_time = s.time;
   }
   if (!record_.empty()) m.final_angle = record_.back().angle;
-  m.offset = m.final_angle - config_.target;
+  m.offset = m.final_angle - target_;
   return m;
 }
 

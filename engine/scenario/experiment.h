@@ -7,7 +7,9 @@
 // a stuck object after the 10 deg initial slope reads 10 deg, as the paper's accelerometer did.
 
 #include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,11 +19,21 @@
 
 namespace slip {
 
+/// A change at a time of the episode (a scene's `events:`), applied between ticks.
+struct ExperimentEvent {
+  double time = 0.0;                       // [s] episode time
+  std::optional<double> target;            // [rad] new goal: the metrics' target and the controller's
+                                           // target_deg
+  std::map<std::string, std::string> params;  // controller parameters changed while running
+                                              // (Controller::SetParameter; no reset)
+};
+
 struct ExperimentConfig {
   SimRobotConfig robot;
   std::string controller;                  // registry name
   ControllerParams params;                 // its parameters
   double target = 90.0 * M_PI / 180.0;     // [rad] the goal angle the offset is measured from
+  std::vector<ExperimentEvent> events;     // in time order
 };
 
 /// One control tick of record (ground truth and what the controller published).
@@ -46,7 +58,9 @@ struct ExperimentMetrics {
   double final_angle = 0.0;                // [rad] at the end
   double offset = 0.0;                     // [rad] final_angle - target (positive = overshoot)
   double max_angle = 0.0;                  // [rad]
+  double target = 0.0;                     // [rad] the goal at the end (events may change it)
   double stop_time = -1.0;                 // [s] when the controller commanded the stop; -1 = never
+  double slip_start_time = -1.0;           // [s] first tick in the controller's "slip" phase; -1 = never
   double max_tool_rotation = 0.0;          // [rad] |tool rotation| reached
   double max_orientation_drift = 0.0;      // [rad] max |angle - its value when the tool started to
                                            // turn (1 deg)| from then on (the keep-orientation metric)
@@ -83,6 +97,7 @@ class Experiment {
 
  private:
   void Record();
+  void ApplyEvents();
 
   ExperimentConfig config_;
   const ControllerRegistry& registry_;
@@ -91,6 +106,8 @@ class Experiment {
   std::unique_ptr<ControlLoop> loop_;
   std::vector<ExperimentSample> record_;
   double angle0_ = 0.0;                    // truth angle at the start [rad]
+  double target_ = 0.0;                    // [rad] current goal (events change it)
+  std::size_t next_event_ = 0;
   bool finished_ = false;
   bool failed_ = false;
   std::string failure_;

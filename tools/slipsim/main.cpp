@@ -8,6 +8,7 @@
 #include "engine/core/config_error.h"
 #include "tools/slipsim/analyze_command.h"
 #include "tools/slipsim/collect_command.h"
+#include "tools/slipsim/evaluate_command.h"
 #include "tools/slipsim/inspect_command.h"
 #include "tools/slipsim/objects_command.h"
 #include "tools/slipsim/run_command.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   slip::cli::AddCollectCommand(app);
   slip::cli::AddTrainCommand(app);
   slip::cli::AddAnalyzeCommand(app);
+  slip::cli::AddEvaluateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,8 +6,14 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
+#include "controllers/builtin_controllers.h"
+#include "engine/core/config_error.h"
+#include "engine/scenario/experiment_scene.h"
 #include "engine/scenario/scene_run.h"
+#include "tools/slipsim/experiment_output.h"
 #include "tools/slipsim/slip_command.h"
 
 namespace slip::cli {
@@ -56,6 +62,42 @@ void PrintText(const RunSummary& s) {
   fmt::print("trajectory hash {:016x}\n", s.trajectory_hash);
 }
 
+struct ExperimentOptions {
+  std::vector<std::string> set, params;
+  std::string controller, csv;
+};
+
+// a controlled experiment: scene -> ExperimentConfig (with the command line's overrides) -> run
+void RunExperimentScene(SceneConfig config, const ExperimentOptions& o, double duration, bool json) {
+  if (!o.controller.empty() && o.controller != config.controller->name) {
+    config.controller->name = o.controller;
+    config.controller->params.clear();  // the scene's parameters belong to its own controller
+  }
+  ExperimentConfig c = ExperimentConfigFromScene(config);
+  if (duration >= 0.0) c.robot.duration = duration;
+  for (const std::string& p : o.params) {
+    ControllerParams parsed({}, "--param");
+    parsed.SetFromAssignment(p);
+    for (const auto& [k, v] : parsed.values()) c.params.Set(k, v);
+  }
+  Experiment e(c, BuiltinControllers());
+  const ExperimentMetrics m = e.Run();
+  if (!o.csv.empty()) WriteExperimentCsv(o.csv, e);
+  if (json) {
+    nlohmann::json j = ExperimentMetricsJson(m);
+    j["scene"] = config.name;
+    j["seed"] = config.seed;
+    j["object"] = config.experiment->object;
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [k, v] : c.params.values()) params[k] = v;
+    j["params"] = params;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    PrintExperimentText(config.name, m, config.metrics);
+  }
+  if (m.failed) throw CLI::RuntimeError(1);
+}
+
 }  // namespace
 
 void AddRunCommand(CLI::App& app) {
@@ -66,8 +108,16 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("scene", *file, "Scene file (YAML, see scenes/README.md)")->required();
   cmd->add_option("--duration-s", *duration, "Override the scene's duration [s]");
   cmd->add_flag("--json", *json, "Print JSON instead of text");
+  auto x = std::make_shared<ExperimentOptions>();
+  cmd->add_option("--set", x->set, "Override a scene key: dotted.key=value (YAML value), e.g. experiment.target_deg=60");
+  cmd->add_option("--controller", x->controller, "Experiment scenes: run this controller instead of the scene's");
+  cmd->add_option("--param", x->params, "Experiment scenes: a controller parameter key=value (repeatable)");
+  cmd->add_option("--csv", x->csv, "Experiment scenes: write the per-tick record to this CSV");
   cmd->callback([=] {
-    SceneConfig config = LoadScene(*file);
+    SceneConfig config = LoadScene(*file, x->set);
+    if (config.experiment) return RunExperimentScene(config, *x, *duration, *json);
+    if (!x->controller.empty() || !x->params.empty() || !x->csv.empty())
+      throw ConfigError(*file + ": --controller, --param and --csv need a scene with an 'experiment' block");
     if (*duration >= 0.0) config.duration = *duration;
     if (config.slip) {
       // a slip experiment: the paper's procedure on the slip rig
