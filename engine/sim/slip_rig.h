@@ -116,6 +116,7 @@ class SlipRig {
   const PivotQuantities& pivot() const { return pivot_; }
   const RobotModel& object_model() const { return *object_; }
   World& world() { return *world_; }
+  const World& world() const { return *world_; }
   double time() const { return world_->time(); }
   const SlipRigConfig& config() const { return config_; }
 

@@ -11,6 +11,7 @@
 #include "tools/slipsim/evaluate_command.h"
 #include "tools/slipsim/inspect_command.h"
 #include "tools/slipsim/objects_command.h"
+#include "tools/slipsim/render_command.h"
 #include "tools/slipsim/run_command.h"
 #include "tools/slipsim/slip_command.h"
 #include "tools/slipsim/train_command.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   slip::cli::AddInspectCommand(app);
   slip::cli::AddRunCommand(app);
+  slip::cli::AddRenderCommand(app);
   slip::cli::AddObjectsCommand(app);
   slip::cli::AddSlipCommand(app);
   slip::cli::AddGridSearchCommand(app);
