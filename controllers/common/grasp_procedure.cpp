@@ -39,7 +39,7 @@ bool BothPadsTouch(const Observation& obs, double counts) noexcept {
     double above = 0.0;
     for (int i = 0; i < kTaxelsPerPad; ++i) {
       const int k = p * kTaxelsPerPad + i;
-      above += std::max(0.0, static_cast<double>(obs.tactile.s[k]) - obs.tactile_baseline.s[k]);
+      above += static_cast<double>(obs.tactile.s[k]) - obs.tactile_baseline.s[k];
     }
     if (!(above > counts)) return false;
   }

@@ -44,7 +44,8 @@ enum class GraspPhase : std::uint8_t {
 
 const char* GraspPhaseName(GraspPhase phase);
 
-/// Both pads feel the object: the sum of each pad's counts above its baseline exceeds `counts`.
+/// Both pads feel the object: the sum of each pad's counts minus its baseline exceeds `counts`
+/// (signed, so taxel noise averages out: 100 counts/N, sigma 5 per taxel -> about 26 per pad).
 bool BothPadsTouch(const Observation& obs, double counts) noexcept;
 
 class GraspProcedure {

@@ -16,7 +16,7 @@ struct StopperConfig {
   double rate_hz = 100.0;               ///< control rate
   std::uint8_t close_speed = 255;       ///< rSP of the stop (150 mm/s)
   std::uint8_t close_force = 255;       ///< rFR of the stop (235 N)
-  double touch_counts = 100.0;          ///< [counts] per pad above baseline that count as touching
+  double touch_counts = 40.0;           ///< [counts] per pad (sum of taxels) above baseline = touching
   GraspProcedureConfig grasp;
 
   /// Reads `target_deg`, `rate_hz`, `close_speed`, `close_force`, `touch_counts` and the grasp keys.

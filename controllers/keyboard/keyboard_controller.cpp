@@ -41,10 +41,10 @@ Command KeyboardController::Step(const Observation& obs) noexcept {
     switch (queue_[head % kQueueCapacity]) {
       case KeyboardEvent::kOpenUnit:
       case KeyboardEvent::kCloseUnit: {
-        // after a stop on the object, move from where the fingers are, not from the request
+        // when the latest request stopped on the object, move from where the fingers are (gPO)
         const bool stopped = obs.gripper.g_obj == static_cast<std::uint8_t>(GripperObjectStatus::kStoppedClosing) ||
                              obs.gripper.g_obj == static_cast<std::uint8_t>(GripperObjectStatus::kStoppedOpening);
-        const int from = stopped && !gripper ? obs.gripper.g_po : position_;
+        const int from = stopped && !gripper && obs.gripper.g_pr == position_ ? obs.gripper.g_po : position_;
         const bool open = queue_[head % kQueueCapacity] == KeyboardEvent::kOpenUnit;
         position_ = std::clamp(from + (open ? -1 : 1), 0, 255);
         speed = config_.speed;
