@@ -113,7 +113,8 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
       r.samples.push_back(s);
     }
     if (progress && i % 100 == 0) progress(static_cast<double>(i) / steps);
-    if (p.stop_past_180 && r.time_to_180 >= 0.0) break;
+    // the first recorded frame past 180 deg ends the run (the recording shows the whole turn)
+    if (p.stop_past_180 && !r.samples.empty() && r.samples.back().angle >= M_PI) break;
   }
   return r;
 }

@@ -19,7 +19,7 @@ struct SlipProcedureConfig {
   std::optional<double> grip_force;      // instead: hold this normal force per finger [N]
   double slope = 10.0 * M_PI / 180.0;    // initial slope of the wrist [rad]
   double seconds = 7.0;                  // free slip after the slope starts [s]
-  bool stop_past_180 = false;            // end as soon as the object has turned more than 180 deg
+  bool stop_past_180 = false;            // end with the first frame past 180 deg (SlipSample::angle)
   double settle = 0.3;                   // after each gripper command [s]
   int validation_frames = 5;             // consecutive tactile frames with both pads in contact
   int baseline_frames = 0;               // frames averaged into SlipResult::baseline before the grasp
