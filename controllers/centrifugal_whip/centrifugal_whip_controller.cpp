@@ -19,6 +19,9 @@ CentrifugalWhipConfig CentrifugalWhipFromParams(const ControllerParams& p) {
   c.target = p.Number("target_deg", c.target / kDeg, 10.0, 170.0) * kDeg;
   c.joint = p.Integer("joint", c.joint, 0, 2);
   c.swing = p.Number("swing_deg", c.swing / kDeg, -700.0, 700.0) * kDeg;
+  c.speed = p.Number("speed_deg_s", c.speed / kDeg, 1.0, 180.0) * kDeg;
+  c.ramp_acceleration = p.Number("ramp_acceleration_deg_s2", c.ramp_acceleration / kDeg, 1.0, 800.0) * kDeg;
+  c.coast_timeout = p.Number("coast_timeout_s", c.coast_timeout, 0.0, 60.0);
   c.extra_grip_units = p.Integer("extra_grip_units", c.extra_grip_units, -10, 10);
   c.grasp.open_units = std::max(0, c.grasp.open_units - c.extra_grip_units);
   return c;
@@ -39,6 +42,17 @@ void CentrifugalWhipController::Reset(const RobotDescription& robot, const Obser
   telemetry_ = ControllerTelemetry{};
   telemetry_.phase = grasp_.phase_name();
   telemetry_.target = config_.target;
+}
+
+double CentrifugalWhipController::SwingProfile(double t) const noexcept {
+  // the swing's reference: speed ramps up at `ramp_acceleration` to `speed`; the servo target leads it
+  // by the servo's braking distance v^2 / (2 a) so the servo runs at the reference speed
+  const double a = config_.ramp_acceleration, v_max = config_.speed;
+  const double t_ramp = v_max / a;
+  const double v = std::min(v_max, a * t);
+  const double p = t < t_ramp ? 0.5 * a * t * t : 0.5 * a * t_ramp * t_ramp + v_max * (t - t_ramp);
+  const double lead = v * v / (2.0 * robot_.joint_acceleration_limit) + 0.5 * kDeg;
+  return std::min(std::abs(config_.swing), p + lead);
 }
 
 Command CentrifugalWhipController::Brake(const Observation& obs) noexcept {
@@ -70,19 +84,23 @@ Command CentrifugalWhipController::Step(const Observation& obs) noexcept {
       if (grasp_.slipping()) {
         stage_ = Stage::kWhip;
         start_ = obs.joint_positions;
+        whip_start_ = obs.time;
       }
       break;
-    case Stage::kWhip: {
-      telemetry_.phase = "whip";
-      // the swinging joint runs to its end at the servo's speed and acceleration limits
+    case Stage::kWhip:
+    case Stage::kCoast: {
+      // the swinging joint runs to its end at the servo's speed and acceleration limits and stays there
+      telemetry_.phase = stage_ == Stage::kWhip ? "whip" : "coast";
       c.arm_mode = ArmMode::kServoJoints;
       c.joint_targets = start_;
-      const double end = start_[config_.joint] + config_.swing;
-      const double q = obs.joint_positions[config_.joint];
-      c.joint_targets[config_.joint] = end;
+      c.joint_targets[config_.joint] = start_[config_.joint] + std::copysign(SwingProfile(obs.time - whip_start_), config_.swing);
+      if (stage_ == Stage::kWhip && std::abs(obs.joint_positions[config_.joint] - start_[config_.joint] - config_.swing) < 0.5 * kDeg) {
+        stage_ = Stage::kCoast;
+        coast_start_ = obs.time;
+      }
       const bool reached = estimator_.Ready() && estimator_.Ahead() >= config_.target;
-      const bool swing_over = std::abs(q - end) < 0.5 * kDeg;
-      if (reached || swing_over) {
+      const bool timed_out = stage_ == Stage::kCoast && obs.time - coast_start_ > config_.coast_timeout;
+      if (reached || timed_out) {
         // close with full force and brake
         stage_ = reached ? Stage::kStopped : Stage::kMissed;
         telemetry_.stop_time = obs.time;

@@ -7,6 +7,7 @@ namespace slip {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+constexpr double kRateHz = 100.0;  // [Hz] control rate
 
 }  // namespace
 
@@ -18,6 +19,8 @@ HoldOrientationConfig HoldOrientationFromParams(const ControllerParams& p) {
   c.hold_tilt = p.Number("hold_tilt_deg", c.hold_tilt / kDeg, 5.0, 120.0) * kDeg;
   c.turn = p.Number("turn_deg", c.turn / kDeg, 0.0, 170.0) * kDeg;
   c.turn_rate = p.Number("turn_rate_deg_s", c.turn_rate / kDeg, 1.0, 57.0) * kDeg;
+  c.catch_units = p.Integer("catch_units", c.catch_units, 0, 20);
+  c.catch_time = p.Number("catch_s", c.catch_time, 0.0, 5.0);
   c.kp = p.Number("kp_units_per_deg", c.kp, 0.0, 20.0);
   c.ki = p.Number("ki_units_per_deg_s", c.ki, 0.0, 100.0);
   c.grip_range = p.Integer("grip_range_units", c.grip_range, 0, 60);
@@ -28,7 +31,7 @@ HoldOrientationConfig HoldOrientationFromParams(const ControllerParams& p) {
 HoldOrientationController::HoldOrientationController(const HoldOrientationConfig& config)
     : config_(config), estimator_(config.estimator) {}
 
-ControllerInfo HoldOrientationController::Info() const { return {"hold_orientation", 100.0, config_.estimator.oracle}; }
+ControllerInfo HoldOrientationController::Info() const { return {"hold_orientation", kRateHz, config_.estimator.oracle}; }
 
 void HoldOrientationController::Reset(const RobotDescription&, const Observation& first) {
   estimator_.Reset(first);
@@ -36,7 +39,7 @@ void HoldOrientationController::Reset(const RobotDescription&, const Observation
   stage_ = Stage::kGrasp;
   since_ = first.time;
   tool_start_ = tool_command_ = 0.0;
-  integral_ = 0.0;
+  integral_ = setpoint_ = 0.0;
   position_ = 0;
   telemetry_ = ControllerTelemetry{};
   telemetry_.phase = grasp_.phase_name();
@@ -50,14 +53,14 @@ double HoldOrientationController::WorldTilt(const Observation& obs, double in_ha
 
 Command HoldOrientationController::Regulate(const Observation& obs) noexcept {
   const double t = obs.time - since_;
-  const double dt = 1.0 / Info().rate_hz;
+  const double dt = 1.0 / kRateHz;
   // the wrist turns against the slip direction at a steady rate
   const double turned = std::min(config_.turn, config_.turn_rate * t);
   tool_command_ = tool_start_ - turned;
   // predicted world tilt at the decision step: the DPM's in-hand angle ahead + where the tool will be
   const double ahead = estimator_.config().lookahead + 1;
   const double tool_ahead = obs.tool_rotation - (turned < config_.turn ? config_.turn_rate * ahead * estimator_.step_period() : 0.0);
-  const double error = (estimator_.Ahead() + tool_ahead - config_.hold_tilt) / kDeg;  // [deg], + = ahead
+  const double error = (estimator_.Ahead() + tool_ahead - setpoint_) / kDeg;  // [deg], + = ahead
   const int open = grasp_.open_position();
   const int lo = std::max(0, open - config_.grip_range), hi = std::min<int>(grasp_.grasp_position(), open + config_.grip_range);
   const double unclamped = open + config_.kp * error + config_.ki * (integral_ + error * dt);
@@ -108,17 +111,32 @@ Command HoldOrientationController::Step(const Observation& obs) noexcept {
     case Stage::kApproach: {
       c.arm_mode = ArmMode::kToolRotation;
       c.tool_rotation = tool_command_;
-      // hold begins when the object is predicted to reach phi0 at the decision step
+      // catch the object when it is predicted to reach the tilt to hold at the decision step
       if (estimator_.Ready() && WorldTilt(obs, estimator_.Ahead()) >= config_.hold_tilt) {
-        stage_ = Stage::kHold;
+        stage_ = Stage::kCatch;
         since_ = obs.time;
-        tool_start_ = tool_command_;
-        integral_ = 0.0;
-        position_ = grasp_.open_position();
-        c = Regulate(obs);
+        position_ = std::min<int>(grasp_.grasp_position(), grasp_.open_position() + config_.catch_units);
+        c.gripper_write = true;
+        c.gripper_position = static_cast<std::uint8_t>(position_);
+        c.gripper_speed = 0;
+        c.gripper_force = 255;
       }
       break;
     }
+    case Stage::kCatch:
+      c.arm_mode = ArmMode::kToolRotation;
+      c.tool_rotation = tool_command_;
+      if (obs.time - since_ + 1e-9 >= config_.catch_time) {
+        // keep the orientation it settled at; the integral starts at the catching grip
+        stage_ = Stage::kHold;
+        since_ = obs.time;
+        tool_start_ = tool_command_;
+        setpoint_ = WorldTilt(obs, estimator_.Current());
+        telemetry_.target = setpoint_;
+        integral_ = config_.ki > 0.0 ? (position_ - grasp_.open_position()) / config_.ki : 0.0;
+        c = Regulate(obs);
+      }
+      break;
     case Stage::kHold:
       c = Regulate(obs);
       break;
@@ -132,7 +150,7 @@ Command HoldOrientationController::Step(const Observation& obs) noexcept {
       c.tool_rotation = tool_command_;
       break;
   }
-  static const char* const kPhases[] = {"", "approach", "hold", "lock", "done"};
+  static const char* const kPhases[] = {"", "approach", "catch", "hold", "lock", "done"};
   if (stage_ != Stage::kGrasp) telemetry_.phase = kPhases[static_cast<int>(stage_)];
   return c;
 }

@@ -3,7 +3,8 @@
 // grip is loosened and tightened so that slip keeps the object at a constant orientation in the world.
 //
 // After the grasp procedure and the 10 deg initial slope the object slips until its estimated world
-// tilt reaches `hold_tilt` (phi0). Then the tool turns steadily by `turn` in the direction that makes
+// tilt reaches `hold_tilt`; a few units tighter catch it there (its momentum would otherwise carry it
+// past), and the orientation it settles at is the one to keep (phi0). Then the tool turns steadily by `turn` in the direction that makes
 // the in-hand angle grow (back against the slip, so the DPM stays inside its training range) and a PI
 // law on the gripper position register, around the grid-searched opening, holds the estimated world
 // tilt (DPM in-hand angle + tool rotation from the TCP pose) at phi0: the object falling ahead ->
@@ -24,9 +25,11 @@ struct HoldOrientationConfig {
   double hold_tilt = 30.0 * M_PI / 180.0;    // [rad] phi0: the world tilt to keep
   double turn = 100.0 * M_PI / 180.0;        // [rad] how far the wrist turns while holding
   double turn_rate = 20.0 * M_PI / 180.0;    // [rad/s]
-  double kp = 0.6;                           // [units/deg] of world-tilt error
-  double ki = 3.0;                           // [units/(deg s)]
-  int grip_range = 10;                       // [units] the law stays within the opening -/+ this
+  int catch_units = 3;                       // [units] tighter than the opening to catch the object at phi0
+  double catch_time = 0.3;                   // [s] it settles before the wrist turns
+  double kp = 0.3;                           // [units/deg] of world-tilt error
+  double ki = 1.5;                           // [units/(deg s)]
+  int grip_range = 4;                        // [units] the law stays within the opening -/+ this
   double final_hold = 0.5;                   // [s] closed after the turn before "done"
 };
 
@@ -41,7 +44,7 @@ class HoldOrientationController final : public Controller {
   Command Step(const Observation& obs) noexcept override;
 
  private:
-  enum class Stage : std::uint8_t { kGrasp, kApproach, kHold, kLock, kDone };
+  enum class Stage : std::uint8_t { kGrasp, kApproach, kCatch, kHold, kLock, kDone };
   Command Regulate(const Observation& obs) noexcept;
   double WorldTilt(const Observation& obs, double in_hand) const noexcept;
 
@@ -53,6 +56,7 @@ class HoldOrientationController final : public Controller {
   double tool_start_ = 0.0;          // [rad] tool rotation when the hold began
   double tool_command_ = 0.0;        // [rad] latest commanded tool rotation
   double integral_ = 0.0;            // [deg s] of world-tilt error
+  double setpoint_ = 0.0;            // [rad] phi0: the world tilt kept
   int position_ = 0;                 // latest written gripper position register
 };
 

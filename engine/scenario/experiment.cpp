@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "engine/core/config_error.h"
@@ -136,16 +137,24 @@ ExperimentMetrics Experiment::Metrics() const {
   m.wall_seconds = wall_seconds_;
   m.stop_time = controller_->Telemetry().stop_time;
   m.target = target_;
+  // the keep-orientation reference: the start of the controller's "hold" phase where it has one (it
+  // lets the object slip to the tilt it then keeps), else the tool turning past 1 deg
+  const bool has_hold = std::any_of(record_.begin(), record_.end(),
+                                    [](const ExperimentSample& s) { return std::strcmp(s.phase, "hold") == 0; });
   bool turning = false;
-  double turn_angle = 0.0;
+  double turn_angle = 0.0, turn_tool = 0.0;
   for (const ExperimentSample& s : record_) {
     m.max_angle = std::max(m.max_angle, s.angle);
     m.max_tool_rotation = std::max(m.max_tool_rotation, std::abs(s.tool_rotation));
-    if (!turning && std::abs(s.tool_rotation) > kTurnThreshold) {
+    if (!turning && (has_hold ? std::strcmp(s.phase, "hold") == 0 : std::abs(s.tool_rotation) > kTurnThreshold)) {
       turning = true;
       turn_angle = s.angle;
+      turn_tool = s.tool_rotation;
     }
-    if (turning) m.max_orientation_drift = std::max(m.max_orientation_drift, std::abs(s.angle - turn_angle));
+    if (turning) {
+      m.max_orientation_drift = std::max(m.max_orientation_drift, std::abs(s.angle - turn_angle));
+      m.orientation_turn = std::max(m.orientation_turn, std::abs(s.tool_rotation - turn_tool));
+    }
     if (m.slip_start_time < 0.0 && std::string(s.phase) == "slip") m.slip_start_time = s.time;
   }
   if (!record_.empty()) m.final_angle = record_.back().angle;

@@ -62,8 +62,10 @@ struct ExperimentMetrics {
   double stop_time = -1.0;                 // [s] when the controller commanded the stop; -1 = never
   double slip_start_time = -1.0;           // [s] first tick in the controller's "slip" phase; -1 = never
   double max_tool_rotation = 0.0;          // [rad] |tool rotation| reached
-  double max_orientation_drift = 0.0;      // [rad] max |angle - its value when the tool started to
-                                           // turn (1 deg)| from then on (the keep-orientation metric)
+  double max_orientation_drift = 0.0;      // [rad] max |angle - its value at the reference| from then on
+                                           // (the keep-orientation metric); the reference: the start of
+                                           // the controller's "hold" phase, else the tool turning 1 deg
+  double orientation_turn = 0.0;           // [rad] max |tool rotation - its value at that reference|
   std::int64_t ticks = 0;
   LatencySummary step_latency;             // controller Step wall time
   double wall_seconds = 0.0;               // [s] wall time of the run

@@ -4,3 +4,7 @@ slip_add_test(slip_controller_tests unit
           keyboard/keyboard_controller_test.cpp oracle_stopper/oracle_stopper_test.cpp
           timed_stopper/timed_stopper_test.cpp
   LIBS slip_controllers)
+slip_add_test(slip_dynamic_controller_tests scene
+  SOURCES centrifugal_whip/centrifugal_whip_controller_test.cpp dynamic_common/dynamic_controller_contract_test.cpp
+          hold_orientation/hold_orientation_controller_test.cpp
+  LIBS slip_controllers slip_scenario)

@@ -7,6 +7,7 @@
 
 #include "engine/core/config_error.h"
 #include "tools/slipsim/analyze_command.h"
+#include "tools/slipsim/bench_command.h"
 #include "tools/slipsim/collect_command.h"
 #include "tools/slipsim/evaluate_command.h"
 #include "tools/slipsim/inspect_command.h"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   slip::cli::AddCollectCommand(app);
   slip::cli::AddTrainCommand(app);
   slip::cli::AddAnalyzeCommand(app);
+  slip::cli::AddBenchCommand(app);
   slip::cli::AddEvaluateCommand(app);
   try {
     app.parse(argc, argv);

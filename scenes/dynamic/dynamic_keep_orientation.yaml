@@ -1,0 +1,36 @@
+format: slipsim-scene-1
+name: dynamic_keep_orientation
+description: >
+  Dynamic experiment (a) of the paper (Fig. 4, top): Training B is grasped, opened 9 units (grid search)
+  and given the 10 deg slope; it slips until the DPM-estimated world tilt reaches 30 deg, is caught
+  there, then the wrist turns back by 100 deg at 20 deg/s while the grip (the position register, within
+  +-4 units of the opening) is loosened and tightened so that slip keeps the object's world orientation
+  (the DPM's in-hand angle + the tool rotation from the TCP pose). Metric: max_orientation_drift_deg
+  from the start of the hold. Try --set controller.params.estimator=oracle for the ground-truth baseline.
+seed: 1
+world:
+  dt_ms: 1.0
+  solver_iterations: 100
+experiment:
+  object: train_b
+  object_tilt_deg: 0
+  control_rate_hz: 100
+  target_deg: 30
+  grasp:
+    open_units: 9
+    slope_deg: 10
+  latency:
+    tactile_frame_period_ms: 10
+    ur_cycle_ms: 8
+    gripper_latency_ms: 8
+    closing_speed_mm_per_s: 150
+  duration_s: 9
+controller:
+  name: hold_orientation
+  params:
+    model: out/reproduce/model.pt
+    hold_tilt_deg: 30
+    turn_deg: 100
+    turn_rate_deg_s: 20
+    lookahead: 5
+metrics: [final_angle_deg, max_tool_rotation_deg, max_orientation_drift_deg, step_latency_p99_us, wall_time_s]
