@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
+#include "controllers/builtin_controllers.h"
+#include "engine/scenario/experiment_scene.h"
 #include "engine/scenario/scene_run.h"
 #include "engine/scenario/slip_procedure.h"
+#include "tests/controllers/test_dpm_models.h"
 
 namespace slip {
 namespace {
@@ -20,12 +24,25 @@ std::vector<std::string> AllScenes() {
   return out;
 }
 
-TEST(SceneSmokeTest, EverySceneRunsHalfASecond) {
+TEST(SceneSmokeTest, EverySceneRunsAFewSimulatedSeconds) {
   const auto scenes = AllScenes();
   ASSERT_FALSE(scenes.empty());
   for (const std::string& file : scenes) {
     SCOPED_TRACE(file);
     SceneConfig config = LoadScene(file);
+    if (config.experiment) {
+      // a controlled experiment: its own controller, a random in-memory DPM instead of a trained file
+      if (config.controller->params.count("model"))
+        config.controller->params["model"] = testing::RegisterRandomDpmModel("memory:smoke");
+      ExperimentConfig c = ExperimentConfigFromScene(config);
+      c.robot.duration = std::min(c.robot.duration, 2.0);
+      Experiment e(c, BuiltinControllers());
+      const ExperimentMetrics m = e.Run();
+      EXPECT_FALSE(m.failed) << m.failure;
+      EXPECT_NEAR(m.duration, c.robot.duration, 1e-9);
+      EXPECT_TRUE(std::isfinite(m.final_angle));
+      continue;
+    }
     if (config.slip) {
       config.slip->seconds = 0.5;
       const SlipResult r = RunSlip(SlipRigFromScene(config), SlipProcedureFromScene(config));

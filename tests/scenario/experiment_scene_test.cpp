@@ -1,0 +1,149 @@
+// Controlled-experiment scenes: what the experiment/controller/events/metrics blocks set, --set
+// overrides, the exact one-line errors, and events applied during a run.
+
+#include "engine/scenario/experiment_scene.h"
+
+#include <gtest/gtest.h>
+
+#include "controllers/builtin_controllers.h"
+#include "engine/core/config_error.h"
+#include "tests/support/temp_dir.h"
+
+namespace slip {
+namespace {
+
+using testing::TempDir;
+
+const std::string kTrainB = std::string(SLIP_SOURCE_DIR) + "/assets/objects/train_b/train_b.urdf";
+
+class ExperimentSceneTest : public ::testing::Test {
+ protected:
+  std::string Scene(const std::string& body) {
+    return dir_.Write("s.yaml", "format: slipsim-scene-1\nexperiment:\n  object: " + kTrainB +
+                                    "\n  grasp: {open_units: 9}\n" + body);
+  }
+  std::string Error(const std::string& body, const std::vector<std::string>& overrides = {}) {
+    const std::string file = Scene(body);
+    try {
+      LoadScene(file, overrides);
+    } catch (const ConfigError& e) {
+      std::string what = e.what();
+      if (what.rfind(file, 0) == 0) what = "FILE" + what.substr(file.size());
+      EXPECT_EQ(what.find('\n'), std::string::npos) << "one line";
+      return what;
+    }
+    return "no error";
+  }
+  TempDir dir_;
+};
+
+TEST_F(ExperimentSceneTest, BundledStopSceneSetsRigLatencyAndOffersTheTask) {
+  const SceneConfig s = LoadScene(std::string(SLIP_SOURCE_DIR) + "/scenes/stop/stop_object_4.yaml");
+  ASSERT_TRUE(s.experiment);
+  EXPECT_TRUE(s.experiment->bundled);
+  EXPECT_EQ(s.controller->name, "dpm_stopper");
+  const ExperimentConfig c = ExperimentConfigFromScene(s);
+  EXPECT_DOUBLE_EQ(c.robot.tick_rate_hz, 100.0);
+  EXPECT_DOUBLE_EQ(c.robot.duration, 10.0);
+  EXPECT_DOUBLE_EQ(c.robot.rig.tactile.frame_rate_hz, 100.0);
+  EXPECT_DOUBLE_EQ(c.robot.rig.control_rate_hz, 125.0);
+  EXPECT_DOUBLE_EQ(c.robot.rig.gripper.latency, 0.008);
+  EXPECT_DOUBLE_EQ(c.robot.rig.gripper.max_speed, 0.150);
+  EXPECT_NEAR(c.target, M_PI / 2, 1e-12);
+  EXPECT_EQ(c.params.values().at("open_units"), "11");
+  EXPECT_EQ(c.params.values().at("lookahead"), "19");
+  EXPECT_EQ(c.params.values().at("target_deg"), "90");
+}
+
+TEST_F(ExperimentSceneTest, BundledObjectsGetTheirGridSearchedOpening) {
+  const std::string file =
+      dir_.Write("b.yaml", "format: slipsim-scene-1\nexperiment:\n  object: " + std::string(SLIP_SOURCE_DIR) +
+                               "/assets/objects/object_6/object_6.urdf\n  grasp: {open_units: 4}\n"
+                               "controller: {name: timed_stopper}\n");
+  EXPECT_EQ(ExperimentConfigFromScene(LoadScene(file)).params.values().at("open_units"), "4");
+  EXPECT_EQ(BundledOpeningUnits("object_6"), 12);
+  EXPECT_EQ(BundledOpeningUnits("train_a"), 5);
+  EXPECT_FALSE(BundledOpeningUnits("mine"));
+}
+
+TEST_F(ExperimentSceneTest, ReadsLatencyEventsMetricsAndOverrides) {
+  const std::string file = Scene(
+      "  control_rate_hz: 125\n  target_deg: 60\n  object_tilt_deg: 3\n  duration_s: 4\n"
+      "  latency: {tactile_frame_period_ms: 16, ur_cycle_ms: 2, gripper_latency_ms: 20, closing_speed_mm_per_s: 50}\n"
+      "controller:\n  name: oracle_stopper\n  params: {lead_s: 0.05}\n"
+      "events:\n  - at_s: 1.0\n    target_deg: 45\n  - at_s: 2.0\n    params: {lead_s: 0.1}\n"
+      "metrics: [offset_deg, stop_time_s]\n");
+  const SceneConfig s = LoadScene(file, {"controller.params.lead_s=0.07", "experiment.target_deg=70"});
+  const ExperimentConfig c = ExperimentConfigFromScene(s);
+  EXPECT_DOUBLE_EQ(c.robot.tick_rate_hz, 125.0);
+  EXPECT_NEAR(c.robot.rig.tactile.frame_rate_hz, 62.5, 1e-9);
+  EXPECT_NEAR(c.robot.rig.control_rate_hz, 500.0, 1e-9);
+  EXPECT_DOUBLE_EQ(c.robot.rig.gripper.latency, 0.020);
+  EXPECT_DOUBLE_EQ(c.robot.rig.gripper.max_speed, 0.050);
+  EXPECT_NEAR(c.robot.rig.object_tilt, 3.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(c.target, 70.0 * M_PI / 180.0, 1e-12);
+  EXPECT_EQ(c.params.values().at("lead_s"), "0.07");
+  EXPECT_EQ(c.params.values().at("rate_hz"), "125");
+  ASSERT_EQ(c.events.size(), 2u);
+  EXPECT_NEAR(*c.events[0].target, M_PI / 4, 1e-12);
+  EXPECT_EQ(c.events[1].params.at("lead_s"), "0.1");
+  EXPECT_EQ(s.metrics, (std::vector<std::string>{"offset_deg", "stop_time_s"}));
+}
+
+TEST_F(ExperimentSceneTest, ErrorsAreOneClearLine) {
+  const std::string ctl = "controller: {name: timed_stopper}\n";
+  EXPECT_EQ(Error("  bogus: 1\n" + ctl).rfind("FILE:5: key 'bogus': unknown key in 'experiment'", 0), 0u);
+  EXPECT_NE(Error("").find("key 'controller': missing in 'scene'"), std::string::npos);
+  EXPECT_NE(Error("  latency: {ur_cycle_ms: 2.5}\n" + ctl).find("does not divide it"), std::string::npos);
+  EXPECT_NE(Error("  control_rate_hz: 300\n" + ctl).find("does not divide the control period"), std::string::npos);
+  EXPECT_NE(Error("  target_deg: abc\n" + ctl).find("key 'target_deg': not a number"), std::string::npos);
+  EXPECT_NE(Error(ctl + "metrics: [offset_deg, speed]\n").find("unknown metric 'speed'"), std::string::npos);
+  EXPECT_NE(Error(ctl + "events:\n  - at_s: 2\n    target_deg: 1\n  - at_s: 1\n    target_deg: 2\n")
+                .find("events must be in time order"),
+            std::string::npos);
+  EXPECT_NE(Error(ctl + "events:\n  - at_s: 2\n").find("an event changes nothing"), std::string::npos);
+  EXPECT_NE(Error(ctl + "duration_s: 3\n").find("experiment.duration_s"), std::string::npos);
+  EXPECT_NE(Error("controller: {name: x, params: {a: [1, 2]}}\n").find("expected a plain value"), std::string::npos);
+  EXPECT_NE(Error(ctl, {"experiment.target_deg"}).find("expected dotted.key=value"), std::string::npos);
+  EXPECT_NE(Error(ctl, {"experiment.object.x=1"}).find("'object' is not a section"), std::string::npos);
+  EXPECT_NE(Error(ctl, {"experiment.grasp.bogus=1"}).find("key 'bogus': unknown key in 'grasp'"), std::string::npos);
+  // an object of one's own needs its opening
+  const std::string mine = dir_.Write("t.yaml", "format: slipsim-scene-1\nexperiment:\n  object: " + kTrainB + "\n" + ctl);
+  try {
+    LoadScene(mine);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs grasp: open_units"), std::string::npos) << e.what();
+  }
+  // controller blocks without an experiment
+  const std::string plain = dir_.Write("p.yaml", "format: slipsim-scene-1\n" + ctl);
+  EXPECT_THROW(LoadScene(plain), ConfigError);
+}
+
+TEST_F(ExperimentSceneTest, UnknownControllersParametersAndEventKeysFailAtConstruction) {
+  auto build = [&](const std::string& body) {
+    Experiment e(ExperimentConfigFromScene(LoadScene(Scene("  duration_s: 0.1\n" + body))), BuiltinControllers());
+  };
+  EXPECT_THROW(build("controller: {name: no_such}\n"), ConfigError);
+  EXPECT_THROW(build("controller: {name: timed_stopper, params: {bogus: 1}}\n"), ConfigError);
+  EXPECT_THROW(build("controller: {name: timed_stopper}\nevents:\n  - at_s: 0.05\n    params: {lookahead: 3}\n"),
+               ConfigError);
+  EXPECT_THROW(build("controller: {name: keyboard}\nevents:\n  - at_s: 0.05\n    target_deg: 3\n"), ConfigError);
+  EXPECT_NO_THROW(build("controller: {name: timed_stopper}\nevents:\n  - at_s: 0.05\n    params: {close_after_s: 3}\n"));
+}
+
+TEST_F(ExperimentSceneTest, EventsChangeTheTargetWhileRunning) {
+  const std::string file = Scene(
+      "  duration_s: 0.6\ncontroller: {name: oracle_stopper}\nevents:\n  - at_s: 0.3\n    target_deg: 45\n");
+  Experiment e(ExperimentConfigFromScene(LoadScene(file)), BuiltinControllers());
+  while (e.time() < 0.25) e.StepControl();
+  EXPECT_NEAR(e.controller().Telemetry().target, M_PI / 2, 1e-9);
+  const ExperimentMetrics m = e.Run();
+  EXPECT_NEAR(e.controller().Telemetry().target, M_PI / 4, 1e-9);
+  EXPECT_NEAR(m.target, M_PI / 4, 1e-9);
+  EXPECT_NEAR(m.offset, m.final_angle - M_PI / 4, 1e-12);
+  EXPECT_TRUE(m.oracle);
+}
+
+}  // namespace
+}  // namespace slip
