@@ -26,3 +26,7 @@ target_link_libraries(slip_render_world PUBLIC slip_render slip_sim)
 # with the built-in controllers, slip scenes as experiments, plain physics scenes).
 add_library(slip_scene_player scene_player.cpp)
 target_link_libraries(slip_scene_player PUBLIC slip_render_world slip_scenario slip_controllers)
+
+if(SLIP_RENDER_GL)
+  add_subdirectory(viewer)
+endif()

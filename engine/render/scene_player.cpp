@@ -32,7 +32,8 @@ SceneConfig SlipSceneAsExperiment(const SceneConfig& slip_scene) {
   return s;
 }
 
-ScenePlayer::ScenePlayer(const SceneConfig& scene) : scene_(scene.slip ? SlipSceneAsExperiment(scene) : scene) {
+ScenePlayer::ScenePlayer(const SceneConfig& scene)
+    : scene_(scene.slip ? SlipSceneAsExperiment(scene) : scene), free_slip_(scene.slip.has_value()) {
   if (scene_.experiment) experiment_config_ = ExperimentConfigFromScene(scene_);
   Build();
 }
@@ -59,6 +60,7 @@ void ScenePlayer::SetController(const std::string& name, const ControllerParams&
   ExperimentConfig previous = experiment_config_;
   experiment_config_.controller = name;
   experiment_config_.params = params;
+  free_slip_ = false;
   // the task stays offered (the scene's target, opening and slope)
   for (const char* key : {"target_deg", "slope_deg", "rate_hz", "open_units"})
     if (previous.params.Has(key) && !params.Has(key)) experiment_config_.params.Offer(key, previous.params.Text(key, ""));

@@ -40,6 +40,8 @@ class ScenePlayer {
   int generation() const { return generation_; }
 
   const SceneConfig& scene() const { return scene_; }
+  /// A slip scene played as an experiment whose controller never stops the object.
+  bool free_slip() const { return free_slip_; }
   const World& world() const;
   /// The experiment (nullptr for a plain physics scene).
   Experiment* experiment() { return experiment_.get(); }
@@ -62,6 +64,7 @@ class ScenePlayer {
   std::unique_ptr<SceneRun> run_;
   double tick_ = 0.001;
   int generation_ = 0;
+  bool free_slip_ = false;
 };
 
 /// A slip scene as the experiment the viewer runs: the same rig, object, opening and slope, the

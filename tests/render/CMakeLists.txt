@@ -8,3 +8,11 @@ if(SLIP_RENDER_GL)
     SOURCES headless_renderer_test.cpp world_render_adapter_test.cpp
     LIBS slip_render_world slip_scenario PkgConfig::STB)
 endif()
+if(SLIP_RENDER_GL)
+  # the CLI end to end: `slipsim render` (EGL) and `slipsim view` under Xvfb
+  add_test(NAME slipsim_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_command_test.sh
+    $<TARGET_FILE:slipsim> ${CMAKE_SOURCE_DIR})
+  add_test(NAME slipsim_view COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view_command_test.sh
+    $<TARGET_FILE:slipsim> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(slipsim_render slipsim_view PROPERTIES LABELS scene TIMEOUT 240)
+endif()

@@ -5,6 +5,6 @@ target_link_libraries(slipsim PRIVATE slip_scenario slip_sim slip_core CLI11::CL
   nlohmann_json::nlohmann_json slip_options)
 target_sources(slipsim PRIVATE evaluate_command.cpp experiment_output.cpp)
 target_link_libraries(slipsim PRIVATE slip_controllers)
-target_sources(slipsim PRIVATE render_command.cpp)
-target_link_libraries(slipsim PRIVATE slip_scene_player)
+target_sources(slipsim PRIVATE render_command.cpp view_command.cpp)
+target_link_libraries(slipsim PRIVATE slip_scene_player slip_viewer)
 target_sources(slipsim PRIVATE bench_command.cpp)

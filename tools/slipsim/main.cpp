@@ -16,6 +16,7 @@
 #include "tools/slipsim/run_command.h"
 #include "tools/slipsim/slip_command.h"
 #include "tools/slipsim/train_command.h"
+#include "tools/slipsim/view_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"slipsim: simulate, learn and control in-hand slip (UR5 + Robotiq 2F-85 with tactile fingertips)"};
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   slip::cli::AddInspectCommand(app);
   slip::cli::AddRunCommand(app);
   slip::cli::AddRenderCommand(app);
+  slip::cli::AddViewCommand(app);
   slip::cli::AddObjectsCommand(app);
   slip::cli::AddSlipCommand(app);
   slip::cli::AddGridSearchCommand(app);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -25,7 +26,7 @@ struct RenderOptions {
   double fps = 30.0, seconds = -1.0;
   int width = 1280, height = 720, samples = 4, strip = 0, strip_width = 2400;
   double yaw_deg = NAN, pitch_deg = NAN, distance = NAN;
-  bool no_video = false, no_png = false, no_labels = false, json = false;
+  bool no_video = false, no_png = false, no_labels = false, json = false, fixed_camera = false;
 };
 
 double Since(std::chrono::steady_clock::time_point t) {
@@ -37,8 +38,10 @@ std::string Caption(const ScenePlayer& player) {
   std::string text = fmt::format("{}  t {:5.2f} s", player.scene().name, player.time());
   if (const Experiment* e = player.experiment(); e && !e->record().empty()) {
     const ExperimentSample& s = e->record().back();
-    text += fmt::format("  angle {:6.1f} deg  target {:.0f} deg  {}  [{}]", s.angle * kRadToDeg,
-                        player.experiment_config()->target * kRadToDeg, e->config().controller, s.phase);
+    text += fmt::format("  angle {:6.1f} deg", s.angle * kRadToDeg);
+    if (!player.free_slip())
+      text += fmt::format("  target {:.0f} deg  {}", player.experiment_config()->target * kRadToDeg, e->config().controller);
+    text += fmt::format("  [{}]", s.phase);
   }
   return text;
 }
@@ -55,16 +58,24 @@ void Render(const RenderOptions& o) {
   ScenePlayer player(scene);
   auto renderer = CreateHeadlessRenderer(o.backend, o.width, o.height, o.samples);
   auto adapter = player.MakeAdapter(*renderer);
-  OrbitCamera camera = player.Camera(o.framing);
-  if (!std::isnan(o.yaw_deg)) camera.yaw = o.yaw_deg / kRadToDeg;
-  if (!std::isnan(o.pitch_deg)) camera.pitch = o.pitch_deg / kRadToDeg;
-  if (!std::isnan(o.distance)) camera.distance = o.distance;
+  // the camera follows the hand (its framing made again each frame) unless told to stay
+  auto camera_now = [&] {
+    OrbitCamera camera = player.Camera(o.framing);
+    if (!std::isnan(o.yaw_deg)) camera.yaw = o.yaw_deg / kRadToDeg;
+    if (!std::isnan(o.pitch_deg)) camera.pitch = o.pitch_deg / kRadToDeg;
+    if (!std::isnan(o.distance)) camera.distance = o.distance;
+    return camera;
+  };
+  const OrbitCamera fixed_camera = camera_now();
   RenderView view;
   view.width = o.width;
   view.height = o.height;
-  view.view = camera.ViewMatrix().cast<float>();
-  view.projection = camera.ProjectionMatrix(static_cast<double>(o.width) / o.height).cast<float>();
-  view.eye = camera.Eye().cast<float>();
+  auto aim = [&](const OrbitCamera& camera) {
+    view.view = camera.ViewMatrix().cast<float>();
+    view.projection = camera.ProjectionMatrix(static_cast<double>(o.width) / o.height).cast<float>();
+    view.eye = camera.Eye().cast<float>();
+  };
+  aim(fixed_camera);
 
   FrameRecorderConfig rc;
   rc.folder = o.out;
@@ -86,6 +97,7 @@ void Render(const RenderOptions& o) {
   const int total = static_cast<int>(std::floor(player.duration() * o.fps)) + 1;
   auto grab = [&] {
     const auto t = std::chrono::steady_clock::now();
+    if (!o.fixed_camera) aim(camera_now());
     adapter->Collect(player.world(), items);
     renderer->Draw(view, items);
     renderer->ReadPixels(image);
@@ -100,7 +112,8 @@ void Render(const RenderOptions& o) {
   };
   grab();
   next_frame = 1.0 / o.fps;
-  while (player.Step()) {
+  for (bool more = true; more;) {
+    more = player.Step();
     if (const Experiment* e = player.experiment(); e && slope_time < 0.0 && !e->record().empty() &&
                                                    std::string(e->record().back().phase) == "slip")
       slope_time = player.time();
@@ -119,7 +132,13 @@ void Render(const RenderOptions& o) {
     const double t0 = slope_time >= 0.0 ? slope_time : 0.0;
     return std::isnan(angle) ? fmt::format("t {:.2f} s", t - t0) : fmt::format("t {:.2f} s  {:.0f} deg", t - t0, angle * kRadToDeg);
   };
-  const FrameRecorderSummary summary = recorder.Finish(slope_time, player.time(), label);
+  // a stopped object: end the strip a little after the stop, when it has settled
+  double strip_end = player.time();
+  if (const Experiment* e = player.experiment(); e && !player.free_slip()) {
+    const double stop = e->Metrics().stop_time;
+    if (stop >= 0.0) strip_end = std::min(strip_end, stop + 0.5 * std::max(0.0, stop - slope_time) + 0.5);
+  }
+  const FrameRecorderSummary summary = recorder.Finish(slope_time, strip_end, label);
   const double wall = Since(t_start);
   const double per_frame_ms = frames ? 1e3 * render_seconds / frames : 0.0;
 
@@ -139,7 +158,7 @@ void Render(const RenderOptions& o) {
                      {"video", summary.video},
                      {"video_note", summary.video_note},
                      {"strip", summary.strip}};
-    if (const Experiment* e = player.experiment()) {
+    if (const Experiment* e = player.experiment(); e && !player.free_slip()) {
       const ExperimentMetrics m = e->Metrics();
       j["controller"] = m.controller;
       j["final_angle_deg"] = m.final_angle * kRadToDeg;
@@ -180,6 +199,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--yaw-deg", o->yaw_deg, "Camera azimuth about world z [deg] (overrides the framing's)");
   cmd->add_option("--pitch-deg", o->pitch_deg, "Camera elevation [deg]");
   cmd->add_option("--distance-m", o->distance, "Camera distance from its target [m]");
+  cmd->add_flag("--fixed-camera", o->fixed_camera, "Keep the first frame's camera (default: follow the hand)");
   cmd->add_option("--backend", o->backend, "egl, null (no drawing) or auto (egl, else null with a warning)");
   cmd->add_option("--samples", o->samples, "MSAA samples (default 4; 0 = off)");
   cmd->add_flag("--no-video", o->no_video, "Do not write the MP4");
