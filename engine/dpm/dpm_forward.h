@@ -19,6 +19,9 @@ class DpmForward {
   /// Runs the trunk (2 LSTM layers, flatten, dense1 + ReLU) on one normalized window, column t =
   /// frame t (oldest first): [kDpmFeatures, kDpmWindow].
   void RunTrunk(const Eigen::Ref<const Eigen::MatrixXf>& window) noexcept;
+  /// The same from the first layer's input projections W_ih x_t + b, [4 hidden, kDpmWindow] (a streaming
+  /// caller computes each frame's projection once, when the frame arrives).
+  void RunTrunkProjected(const Eigen::Ref<const Eigen::MatrixXf>& projections) noexcept;
   /// The head with dropout off: normalized outputs -> angles [rad].
   void Deterministic(std::array<double, kDpmHorizon>& angles) noexcept;
   /// `passes` stochastic passes of the head (clamped to 1..max_passes); fills `belief` [rad].
@@ -32,6 +35,9 @@ class DpmForward {
 
  private:
   void Lstm(int layer, const Eigen::Ref<const Eigen::MatrixXf>& in) noexcept;
+  void Recur(int layer) noexcept;   // the recurrence over gates_x_
+  void Finish() noexcept;           // layer 1, flatten, dense1
+  static void InsertSmallest(float* buffer, int filled, int capacity, float v) noexcept;
 
   const DpmModel& model_;
   int max_passes_;
@@ -42,9 +48,12 @@ class DpmForward {
   Eigen::MatrixXf seq_[2];           // [H, T] outputs of each LSTM layer
   Eigen::VectorXf a1_;               // [dense1] after ReLU, before dropout
   Eigen::VectorXf a2_, y_;           // deterministic head
-  Eigen::MatrixXf a1n_, z2n_, yn_;   // MC head, one column per pass (chunked)
+  Eigen::MatrixXf head_cols_;        // [dense2, dense1] s a1_j W2[:, j] of the active units j
+  Eigen::VectorXf head_base_;        // [dense2] b2 + the sum of those columns
+  Eigen::MatrixXf z2n_, yn_;         // MC head, one column per pass (chunked)
   Eigen::MatrixXf samples_;          // [kDpmHorizon, max_passes] [rad]
-  Eigen::VectorXf sort_;             // [max_passes] quantile scratch
+  Eigen::MatrixXf low_, high_;       // per step: the smallest / largest (negated) few passes, sorted
+  std::array<double, kDpmHorizon> sum_{}, sum2_{};
 };
 
 }  // namespace slip

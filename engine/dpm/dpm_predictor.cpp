@@ -10,11 +10,15 @@ namespace slip {
 struct DpmPredictor::State {
   explicit State(std::shared_ptr<const DpmModel> m) : model(std::move(m)), forward(*model, kMaxPasses) {
     window.setZero(kDpmFeatures, kDpmWindow);
+    projections.setZero(4 * model->architecture.lstm_hidden, kDpmWindow);
+    x.setZero(kDpmFeatures);
   }
   std::shared_ptr<const DpmModel> model;
   DpmForward forward;
   TactileFrame baseline;
   Eigen::MatrixXf window;            // [kDpmFeatures, kDpmWindow] normalized, oldest first
+  Eigen::MatrixXf projections;       // [4 hidden, kDpmWindow] W_ih x + b of each frame, oldest first
+  Eigen::VectorXf x;                 // the newest frame, normalized
   std::array<float, kDpmFeatures> features{};
   int pushed = 0;
   bool trunk_fresh = false;          // the trunk has run on the current window
@@ -32,6 +36,7 @@ DpmPredictor::~DpmPredictor() = default;
 void DpmPredictor::Reset(const TactileFrame& baseline) {
   state_->baseline = baseline;
   state_->window.setZero();
+  state_->projections.setZero();
   state_->pushed = 0;
   state_->trunk_fresh = false;
   state_->prediction.fill(0.0);
@@ -40,13 +45,19 @@ void DpmPredictor::Reset(const TactileFrame& baseline) {
 
 void DpmPredictor::Push(const TactileFrame& frame) noexcept {
   State& s = *state_;
-  // shift the window by one frame and normalize the new one into the last column
-  for (int t = 0; t + 1 < kDpmWindow; ++t) s.window.col(t) = s.window.col(t + 1);
+  // normalize the new frame, project it through the first LSTM layer's input weights once, and
+  // shift both windows by one frame
   DpmFrameFeatures(frame, s.baseline, s.features.data());
   const DpmNormalization& n = s.model->normalization;
-  for (int i = 0; i < kDpmFeatures; ++i)
-    s.window(i, kDpmWindow - 1) =
-        static_cast<float>((s.features[i] - n.input_mean[i]) / n.input_scale[i]);
+  for (int i = 0; i < kDpmFeatures; ++i) s.x[i] = static_cast<float>((s.features[i] - n.input_mean[i]) / n.input_scale[i]);
+  for (int t = 0; t + 1 < kDpmWindow; ++t) {
+    s.window.col(t) = s.window.col(t + 1);
+    s.projections.col(t) = s.projections.col(t + 1);
+  }
+  s.window.col(kDpmWindow - 1) = s.x;
+  auto last = s.projections.col(kDpmWindow - 1);
+  last.noalias() = s.model->lstm[0].w_ih * s.x;
+  last += s.model->lstm[0].b;
   if (s.pushed < kDpmWindow) ++s.pushed;
   s.trunk_fresh = false;
 }
@@ -56,7 +67,7 @@ bool DpmPredictor::Ready() const noexcept { return state_->pushed >= kDpmWindow;
 const std::array<double, kDpmHorizon>& DpmPredictor::Predict() noexcept {
   State& s = *state_;
   if (!Ready()) return s.prediction;
-  if (!s.trunk_fresh) s.forward.RunTrunk(s.window);
+  if (!s.trunk_fresh) s.forward.RunTrunkProjected(s.projections);
   s.trunk_fresh = true;
   s.forward.Deterministic(s.prediction);
   return s.prediction;
@@ -65,7 +76,7 @@ const std::array<double, kDpmHorizon>& DpmPredictor::Predict() noexcept {
 const DpmBelief& DpmPredictor::Belief(int passes, uint64_t seed) noexcept {
   State& s = *state_;
   if (!Ready()) return s.belief;
-  if (!s.trunk_fresh) s.forward.RunTrunk(s.window);
+  if (!s.trunk_fresh) s.forward.RunTrunkProjected(s.projections);
   s.trunk_fresh = true;
   s.forward.MonteCarlo(passes, seed, s.belief);
   return s.belief;
