@@ -8,6 +8,7 @@ if(SLIP_RENDER_GL)
     SOURCES headless_renderer_test.cpp world_render_adapter_test.cpp
     LIBS slip_render_world slip_scenario PkgConfig::STB)
 endif()
+slip_add_test(slip_scene_player_tests scene SOURCES scene_player_test.cpp LIBS slip_scene_player)
 if(SLIP_RENDER_GL)
   # the CLI end to end: `slipsim render` (EGL) and `slipsim view` under Xvfb
   add_test(NAME slipsim_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_command_test.sh

@@ -1,8 +1,12 @@
 #include "tools/slipsim/view_command.h"
 
 #include <memory>
+#include <string>
 
+#include "engine/core/config_error.h"
+#ifdef SLIP_HAS_VIEWER
 #include "engine/render/viewer/viewer.h"
+#endif
 
 namespace slip::cli {
 
@@ -13,6 +17,15 @@ void AddViewCommand(CLI::App& app) {
       "orbit (drag), pan (right drag), zoom (wheel); space pause, . step, R reset, 1/2/3 framings, F follow, "
       "P screenshot, H HUD, Esc quit; keyboard controller: G grasp, Down/Up open/close a unit, Left/Right wrist, "
       "S slope");
+#ifndef SLIP_HAS_VIEWER
+  // a build without OpenGL (SLIP_RENDER_GL=OFF): the command exists and says so
+  struct ViewerOptions {
+    std::string scene, model, screenshot;
+    int width = 0, height = 0, samples = 0, frames = 0;
+    double speed = 1.0;
+    bool paused = false, hud = true;
+  };
+#endif
   auto o = std::make_shared<ViewerOptions>();
   cmd->add_option("scene", o->scene, "Scene file (default scenes/stop/stop_train_b.yaml)");
   cmd->add_option("--model", o->model, "DPM model file for dpm_stopper and the dynamic controllers");
@@ -24,7 +37,11 @@ void AddViewCommand(CLI::App& app) {
   cmd->add_flag("--no-hud", [o](int64_t) { o->hud = false; }, "Start without the HUD (H toggles it)");
   cmd->add_option("--frames", o->frames, "Draw N frames (1/30 s of wall time each), then exit (for tests)");
   cmd->add_option("--screenshot", o->screenshot, "Write the last frame (or each P) to this PNG");
+#ifdef SLIP_HAS_VIEWER
   cmd->callback([o] { RunViewer(*o); });
+#else
+  cmd->callback([] { throw ConfigError("view: this slipsim was built without OpenGL (configure with -DSLIP_RENDER_GL=ON)"); });
+#endif
 }
 
 }  // namespace slip::cli
