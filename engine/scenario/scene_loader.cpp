@@ -9,6 +9,7 @@
 #include "engine/config/yaml_reader.h"
 #include "engine/core/config_error.h"
 #include "engine/scenario/scene_config.h"
+#include "engine/sim/slip_rig.h"
 
 namespace slip {
 namespace {
@@ -61,7 +62,14 @@ std::string ResolveSceneObject(const SceneReader& r, const YAML::Node& object, c
   if (!object.IsScalar()) r.Fail(object, "object", "expected an object id or a URDF path", "e.g. object: train_b");
   const std::string name = object.Scalar();
   const auto path = ResolveScenePath(name, file);
-  const auto in_assets = ResolveScenePath("assets/objects/" + name + "/" + name + ".urdf", file);
+  auto in_assets = ResolveScenePath("assets/objects/" + name + "/" + name + ".urdf", file);
+  if (!path && !in_assets && name.find('/') == std::string::npos && name.find(".urdf") == std::string::npos) {
+    // an id in a scene outside the repository: the bundled objects of this build
+    try {
+      in_assets = ResolveObjectUrdf(name);
+    } catch (const ConfigError&) {
+    }
+  }
   if (!path && !in_assets)
     r.Fail(object, "object", "no object '" + name + "'", "give an id from `slipsim objects` or an object URDF");
   if (bundled) *bundled = !path && in_assets;

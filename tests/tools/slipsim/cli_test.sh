@@ -79,5 +79,53 @@ rows = list(csv.reader(open(sys.argv[1])))
 assert rows[0][:2] == ["t_s", "angle_deg"] and len(rows) == 101 and all(len(r) == 63 for r in rows)
 PY
 
+# controlled experiments (run) and the stopping evaluation (evaluate): errors exit 2 with one line
+stop="$root/scenes/stop/stop_train_b.yaml"
+printf 'format: slipsim-scene-1\nexperiment:\n  object: train_b\n  latency: {ur_cycle_ms: 2.5}\ncontroller: {name: timed_stopper}\n' >"$tmp/bad_latency.yaml"
+expect_bad run_bad_latency "key 'ur_cycle_ms': the physics step" run "$tmp/bad_latency.yaml"
+expect_bad run_bad_set "expected dotted.key=value" run "$stop" --set experiment.target_deg
+expect_bad run_set_unknown_key "key 'bogus': unknown key in 'experiment'" run "$stop" --set experiment.bogus=1
+expect_bad run_unknown_controller "unknown controller 'no_such' (known:" run "$stop" --controller no_such
+expect_bad run_unknown_param "unknown parameter 'bogus' for controller 'timed_stopper'" run "$stop" --controller timed_stopper --param bogus=1
+expect_bad run_bad_param_value "'close_after_s': 'x' is not a number" run "$stop" --controller timed_stopper --param close_after_s=x
+expect_bad run_missing_model "/no/model.pt" run "$stop" --set controller.params.model=/no/model.pt
+expect_bad run_param_plain_scene "need a scene with an 'experiment' block" run "$root/scenes/basics/basics_arm_hold.yaml" --param a=1
+expect_bad evaluate_no_model "needs --model" evaluate --objects train_b --trials 1
+expect_bad evaluate_unknown_object "no_such_object: no such object or file" evaluate --controller oracle_stopper --objects no_such_object
+expect_bad evaluate_unknown_controller "unknown controller 'no_such'" evaluate --controller no_such --objects train_b
+expect_bad evaluate_zero_trials "--trials: at least 1" evaluate --controller oracle_stopper --trials 0
+expect_bad evaluate_sweep_not_dpm "--lookahead-sweep: only for" evaluate --controller timed_stopper --lookahead-sweep
+"$slipsim" evaluate --help >"$tmp/help" 2>&1
+check "evaluate --help" test $? -eq 0
+
+# an oracle run says so in text, JSON and CSV; the CSV has one row per tick
+"$slipsim" run "$stop" --controller oracle_stopper --set experiment.duration_s=2 >"$tmp/oracle.txt"
+check "oracle run exit 0" test $? -eq 0
+check "oracle text says ORACLE" grep -q "^ORACLE:" "$tmp/oracle.txt"
+"$slipsim" run "$stop" --controller oracle_stopper --set experiment.duration_s=2 --json --csv "$tmp/oracle.csv" >"$tmp/oracle.json"
+check "oracle JSON and CSV" python3 - "$tmp/oracle.json" "$tmp/oracle.csv" <<'PY'
+import csv, json, sys
+d = json.load(open(sys.argv[1]))
+assert d["oracle"] is True and "ORACLE" in d["oracle_notice"] and d["controller"] == "oracle_stopper", d
+assert d["params"]["open_units"] == "9" and d["ticks"] == 200
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert len(rows) == 201 and all(r["oracle"] == "1" for r in rows)
+assert rows[-1]["phase"] in ("slip", "stopped")
+PY
+"$slipsim" run "$stop" --controller timed_stopper --param close_after_s=0.5 --set experiment.duration_s=2 --json >"$tmp/timed.json"
+check "a sensor-based run is not marked oracle" python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["oracle"] is False and "oracle_notice" not in d' "$tmp/timed.json"
+
+# evaluate: the same results on 1 and 2 threads
+"$slipsim" evaluate --controller oracle_stopper --objects object_6 --trials 2 --max-duration-s 4 --json -j 1 >"$tmp/e1.json" 2>/dev/null
+check "evaluate exit 0" test $? -eq 0
+"$slipsim" evaluate --controller oracle_stopper --objects object_6 --trials 2 --max-duration-s 4 --json -j 2 >"$tmp/e2.json" 2>/dev/null
+check "evaluate independent of the thread count" python3 - "$tmp/e1.json" "$tmp/e2.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+ca, cb = a["objects"][0]["controllers"][0], b["objects"][0]["controllers"][0]
+assert ca["offsets_deg"] == cb["offsets_deg"] and len(ca["offsets_deg"]) == 2, (ca, cb)
+assert ca["oracle"] is True and a["objects"][0]["opening_units"] == 12
+PY
+
 echo "cli: $passes passed, $fails failed"
 test "$fails" -eq 0
