@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -26,7 +27,7 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kNever = 1e6;            // [s] a timed stopper that never closes (calibration slip)
+constexpr double kNever = 3600.0;            // [s] a timed stopper that never closes (calibration slip)
 constexpr std::uint64_t kCalibrationSeed = 1000003;  // not a trial seed (trials use seed .. seed + N - 1)
 
 struct Options {
@@ -124,9 +125,18 @@ template <typename Job>
 void Parallel(int count, int threads, const Job& job, const std::string& what) {
   std::atomic<int> next{0}, done{0};
   std::mutex print;
+  std::exception_ptr error;
   auto worker = [&] {
     for (int i; (i = next.fetch_add(1)) < count;) {
-      job(i);
+      try {
+        job(i);
+      } catch (...) {
+        // the first error ends the batch; it is rethrown on the calling thread
+        const std::lock_guard<std::mutex> lock(print);
+        if (!error) error = std::current_exception();
+        next = count;
+        return;
+      }
       const int d = ++done;
       const std::lock_guard<std::mutex> lock(print);
       std::cerr << "\revaluate: " << what << " " << d << "/" << count << std::flush;
@@ -136,6 +146,7 @@ void Parallel(int count, int threads, const Job& job, const std::string& what) {
   for (int t = 0; t < std::max(1, std::min(threads, count)); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (count > 0) std::cerr << "\n";
+  if (error) std::rethrow_exception(error);
 }
 
 std::vector<EvalObject> SelectObjects(const std::string& spec) {
@@ -213,10 +224,20 @@ void CalibrateTimed(EvalObject& o, const Options& opt) {
 struct Stats {
   double mean = 0.0, std = 0.0, mean_abs = 0.0, max_abs = 0.0;
   int stopped = 0, failed = 0;
+  int no_slip = 0;  // trials left out: the object does not reach the target even when nothing stops it
 };
 
-Stats Summarize(const std::vector<Trial>& trials) {
+// statistics over the trials whose seed slips (`slips[i]`); the others are counted, not averaged
+Stats Summarize(const std::vector<Trial>& all, const std::vector<char>& slips) {
   Stats s;
+  std::vector<Trial> trials;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (slips[i]) {
+      trials.push_back(all[i]);
+    } else {
+      ++s.no_slip;
+    }
+  }
   if (trials.empty()) return s;
   for (const Trial& t : trials) {
     s.mean += t.offset;
@@ -271,7 +292,7 @@ std::vector<EvalController> Controllers(const Options& opt) {
 nlohmann::json StatsJson(const Stats& s) {
   return {{"mean_offset_deg", s.mean * kRadToDeg}, {"std_offset_deg", s.std * kRadToDeg},
           {"mean_abs_offset_deg", s.mean_abs * kRadToDeg}, {"max_abs_offset_deg", s.max_abs * kRadToDeg},
-          {"stopped", s.stopped}, {"failed", s.failed}};
+          {"stopped", s.stopped}, {"failed", s.failed}, {"no_slip_trials_excluded", s.no_slip}};
 }
 
 void Evaluate(const Options& opt) {
@@ -294,6 +315,17 @@ void Evaluate(const Options& opt) {
   if (timed)
     Parallel(static_cast<int>(objects.size()), threads, [&](int i) { CalibrateTimed(objects[i], opt); },
              "calibrating the timed baseline");
+  // per trial seed a free slip (nothing closes the gripper): does the object reach the target at all?
+  // Seeds where it does not (it sticks at the opening's edge) are no stopping trial for any controller.
+  const int n_o = static_cast<int>(objects.size());
+  std::vector<char> slips(static_cast<size_t>(n_o * opt.trials), 1);
+  Parallel(n_o * opt.trials, threads, [&](int i) {
+    const EvalObject& o = objects[i / opt.trials];
+    const EvalController free{"free", "timed_stopper", {{"close_after_s", fmt::format("{}", kNever)}}, false};
+    const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i % opt.trials);
+    slips[i] = RunTrial(TrialConfig(o, free, opt, seed, opt.tilt_jitter_deg * kDegToRad), opt.target_deg * kDegToRad,
+                        opt.settle_s).time_to_target >= 0.0;
+  }, "free slips");
 
   // every (object, controller, trial) run, in parallel; seeds seed .. seed + trials - 1 per object
   const int n_c = static_cast<int>(controllers.size());
@@ -320,7 +352,8 @@ void Evaluate(const Options& opt) {
     for (int ci = 0; ci < n_c; ++ci) {
       const auto first = results.begin() + static_cast<long>((oi * n_c + ci) * opt.trials);
       const std::vector<Trial> trials(first, first + opt.trials);
-      stats[oi][ci] = Summarize(trials);
+      const auto slip_first = slips.begin() + static_cast<long>(oi * opt.trials);
+      stats[oi][ci] = Summarize(trials, std::vector<char>(slip_first, slip_first + opt.trials));
       nlohmann::json offsets = nlohmann::json::array(), stops = nlohmann::json::array();
       double run_wall = 0.0;
       for (const Trial& t : trials) {
@@ -341,6 +374,8 @@ void Evaluate(const Options& opt) {
                          {"opening_source", o.opening_source},
                          {"timed_close_after_s", o.close_after >= 0.0 ? nlohmann::json(o.close_after) : nullptr},
                          {"calibration_time_to_target_s", o.calibration_time_to_target},
+                         {"trial_slips_without_stop", std::vector<bool>(slips.begin() + static_cast<long>(oi * opt.trials),
+                                                                         slips.begin() + static_cast<long>((oi + 1) * opt.trials))},
                          {"controllers", j_ctrl}});
   }
   nlohmann::json summary = nlohmann::json::array();
@@ -374,9 +409,10 @@ void Evaluate(const Options& opt) {
       const Stats& s = stats[oi][ci];
       std::string label = controllers[ci].label + (controllers[ci].oracle ? " (ORACLE)" : "");
       if (controllers[ci].name == "timed_stopper") label += fmt::format(" t={:.2f}s", objects[oi].close_after);
-      fmt::print("{:<10} {:>4} {:<22} {:>+9.2f} {:>8.2f} {:>9.2f} {:>9.2f} {:>5}/{}{}\n", objects[oi].name,
+      fmt::print("{:<10} {:>4} {:<22} {:>+9.2f} {:>8.2f} {:>9.2f} {:>9.2f} {:>5}/{}{}{}\n", objects[oi].name,
                  objects[oi].opening, label, s.mean * kRadToDeg, s.std * kRadToDeg, s.mean_abs * kRadToDeg,
-                 s.max_abs * kRadToDeg, s.stopped, opt.trials, s.failed ? fmt::format(" ({} failed)", s.failed) : "");
+                 s.max_abs * kRadToDeg, s.stopped, opt.trials, s.failed ? fmt::format(" ({} failed)", s.failed) : "",
+                 s.no_slip ? fmt::format(" ({} without slip left out)", s.no_slip) : "");
     }
   for (const auto& s : summary)
     fmt::print("{}: mean |offset| <= 8 deg for {} of {} objects, <= 5 deg for {}\n", s["controller"].get<std::string>(),
