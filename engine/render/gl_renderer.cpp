@@ -177,7 +177,7 @@ GlRenderer::GlRenderer(bool offscreen, int samples, const std::string& context)
               reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + (context.empty() ? "" : ", " + context);
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  samples_ = std::min(samples_, static_cast<int>(max_samples));
+  if (samples_ > 1) samples_ = std::min(samples_, static_cast<int>(max_samples));
   lit_ = MakeProgram<Program>(kLitVs, kLitFs);
   shadow_ = MakeProgram<Program>(kShadowVs, kShadowFs);
   floor_ = MakeProgram<Program>(kFloorVs, kFloorFs);
@@ -247,9 +247,12 @@ void GlRenderer::DeleteTargets() {
 }
 
 void GlRenderer::ResizeTargets(int width, int height) {
-  // a multisampled target resolved into a plain one (or the plain one alone without MSAA)
+  // scene: MSAA renderbuffers resolved into a plain one, or (offscreen, no antialiasing) a plain
+  // renderbuffer read directly; a window without MSAA is drawn into directly
   if (width == target_w_ && height == target_h_) return;
   DeleteTargets();
+  const bool msaa = samples_ > 1;
+  if (!offscreen_ && !msaa) return;
   auto storage = [&](GLuint rb, GLenum format, int samples) {
     glBindRenderbuffer(GL_RENDERBUFFER, rb);
     if (samples > 1)
@@ -258,15 +261,15 @@ void GlRenderer::ResizeTargets(int width, int height) {
       glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
   };
   glGenFramebuffers(1, &fbo_);
-  glGenRenderbuffers(1, &colour_rb_);
-  glGenRenderbuffers(1, &depth_rb_);
-  storage(colour_rb_, GL_RGBA8, samples_);
-  storage(depth_rb_, GL_DEPTH24_STENCIL8, samples_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glGenRenderbuffers(1, &colour_rb_);
+  storage(colour_rb_, GL_RGBA8, samples_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
+  glGenRenderbuffers(1, &depth_rb_);
+  storage(depth_rb_, GL_DEPTH24_STENCIL8, samples_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) Fail("framebuffer", "incomplete");
-  if (samples_ > 1) {
+  if (msaa) {
     glGenFramebuffers(1, &resolve_fbo_);
     glGenRenderbuffers(1, &resolve_rb_);
     storage(resolve_rb_, GL_RGBA8, 0);
@@ -274,8 +277,26 @@ void GlRenderer::ResizeTargets(int width, int height) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) Fail("resolve framebuffer", "incomplete");
   }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   target_w_ = width;
   target_h_ = height;
+}
+
+void GlRenderer::Present() {
+  // scene target -> output: resolve the samples (a window gets the resolved frame)
+  const int w = target_w_, h = target_h_;
+  if (fbo_ == 0) return;  // drawn straight into the window
+  if (samples_ > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (!offscreen_) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 void GlRenderer::DrawMeshes(const Program& p, const std::vector<DrawItem>& items, bool blended_pass) {
@@ -296,12 +317,8 @@ void GlRenderer::DrawMeshes(const Program& p, const std::vector<DrawItem>& items
 }
 
 void GlRenderer::Draw(const RenderView& view, const std::vector<DrawItem>& items) {
-  if (offscreen_) {
-    ResizeTargets(view.width, view.height);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  } else {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
+  ResizeTargets(view.width, view.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, view.width, view.height);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
@@ -363,25 +380,22 @@ void GlRenderer::Draw(const RenderView& view, const std::vector<DrawItem>& items
   DrawMeshes(lit_, items, true);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
+  Present();
   glBindVertexArray(0);
   glUseProgram(0);
 }
 
 void GlRenderer::ReadPixels(Image& out) {
-  // resolve the samples, read bottom-up rows, flip to top-first
-  const int w = offscreen_ ? target_w_ : 0, h = offscreen_ ? target_h_ : 0;
-  GLint viewport[4] = {0, 0, w, h};
-  if (!offscreen_) glGetIntegerv(GL_VIEWPORT, viewport);
-  const int width = viewport[2], height = viewport[3];
-  if (offscreen_ && samples_ > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  // from the output (offscreen) or the window's back buffer; rows bottom-up, flipped to top-first
+  GLint viewport[4] = {0, 0, target_w_, target_h_};
+  if (!offscreen_) {
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
   } else {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, offscreen_ ? fbo_ : 0);
-    if (!offscreen_) glReadBuffer(GL_BACK);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_ ? resolve_fbo_ : fbo_);
   }
+  const int width = viewport[2], height = viewport[3];
   if (out.width != width || out.height != height) out = Image(width, height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());

@@ -17,7 +17,7 @@ GLFWwindow* Handle(void* w) { return static_cast<GLFWwindow*>(w); }
 
 }  // namespace
 
-GlfwWindow::GlfwWindow(int width, int height, const std::string& title, bool visible, int samples) {
+GlfwWindow::GlfwWindow(int width, int height, const std::string& title, bool visible) {
   glfwSetErrorCallback(OnGlfwError);
   if (!glfwInit())
     ThrowConfigError({"display", 0, "", ""}, "cannot open a window: " + g_glfw_error,
@@ -26,7 +26,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title, bool vis
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, samples > 1 ? samples : 0);
+  glfwWindowHint(GLFW_SAMPLES, 0);  // the renderer antialiases in its own framebuffer
   glfwWindowHint(GLFW_STENCIL_BITS, 8);
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
   GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
@@ -44,9 +44,9 @@ GlfwWindow::~GlfwWindow() {
   glfwTerminate();
 }
 
-std::unique_ptr<Renderer> GlfwWindow::CreateRenderer() {
+std::unique_ptr<Renderer> GlfwWindow::CreateRenderer(int samples) {
   MakeCurrent();
-  return std::make_unique<internal::GlRenderer>(false, 0, "GLFW window");
+  return std::make_unique<internal::GlRenderer>(false, samples, "GLFW window");
 }
 
 void GlfwWindow::MakeCurrent() { glfwMakeContextCurrent(Handle(window_)); }

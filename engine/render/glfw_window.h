@@ -13,13 +13,14 @@ class GlfwWindow {
  public:
   /// Opens the window (hidden if !visible) and makes its context current. Throws ConfigError
   /// "display: cannot open a window: <reason>" without a display (run under `xvfb-run -a`).
-  GlfwWindow(int width, int height, const std::string& title, bool visible = true, int samples = 4);
+  GlfwWindow(int width, int height, const std::string& title, bool visible = true);
   ~GlfwWindow();
   GlfwWindow(const GlfwWindow&) = delete;
   GlfwWindow& operator=(const GlfwWindow&) = delete;
 
-  /// A renderer drawing into this window's back buffer (the context must be current).
-  std::unique_ptr<Renderer> CreateRenderer();
+  /// A renderer drawing into this window's back buffer (the context must be current); `samples`
+  /// MSAA samples (0 or 1 = none).
+  std::unique_ptr<Renderer> CreateRenderer(int samples);
 
   void MakeCurrent();
   void SwapBuffers();

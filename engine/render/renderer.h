@@ -27,9 +27,10 @@ class Renderer {
 
 /// Headless backends by name: "egl" (OpenGL through EGL: surfaceless Mesa, an EGL device, or a
 /// pbuffer; works with llvmpipe on a CPU-only machine), "null", or "auto" (egl if it starts, else
-/// null with a warning on stderr). `samples` = MSAA samples (0 or 1 = none).
+/// null with a warning on stderr). `samples`: MSAA samples (0 or 1 = none; on Mesa llvmpipe 4
+/// samples cost about 3x the frame).
 /// Throws ConfigError "render backend 'x': problem" when the named backend cannot start.
-std::unique_ptr<Renderer> CreateHeadlessRenderer(const std::string& backend, int width, int height, int samples = 4);
+std::unique_ptr<Renderer> CreateHeadlessRenderer(const std::string& backend, int width, int height, int samples = 0);
 
 /// Whether this build has the OpenGL backends (the CMake option SLIP_RENDER_GL).
 bool RenderBuiltWithGl();

@@ -1,6 +1,7 @@
 // Headless rendering of the slip scene (UR5 + 2F-85 + train_b part way through its slip) through
 // EGL: one frame = collect the draw items, draw, read the pixels back. "fps" = frames per wall
-// second. Args: width, height, MSAA samples. On a CPU-only machine this is Mesa's llvmpipe.
+// second. Args: width, height, MSAA samples (0 = none, `slipsim render`'s default). On a CPU-only
+// machine this is Mesa's llvmpipe.
 
 #include <benchmark/benchmark.h>
 
@@ -61,14 +62,15 @@ void BM_RenderSlipFrame(benchmark::State& state) {
 BENCHMARK(BM_RenderSlipFrame)
     ->Args({1280, 720, 0})
     ->Args({1280, 720, 4})
+    ->Args({640, 480, 0})
     ->Args({640, 480, 4})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// the same plus writing the frame as a PNG (zlib level 2, as `slipsim render` does)
+// the same (1280x720, no MSAA) plus writing the frame as a PNG (zlib level 2, as `slipsim render` does)
 void BM_RenderSlipFramePng(benchmark::State& state) {
   const auto rig = SlippingRig();
-  auto renderer = CreateHeadlessRenderer("egl", 1280, 720, 4);
+  auto renderer = CreateHeadlessRenderer("egl", 1280, 720, 0);
   const auto adapter = MakeRigRenderAdapter(*rig, *renderer);
   const RenderView view = ViewFor(RigCamera(*rig, "grasp"), 1280, 720);
   const std::string file = (std::filesystem::temp_directory_path() / "slip_bench_render.png").string();

@@ -62,10 +62,11 @@ std::vector<bool> ExpectedMask(const OrbitCamera& c, const Eigen::Isometry3d& X,
   return mask;
 }
 
-class HeadlessRendererTest : public ::testing::Test {
+// both target paths: plain (0) and multisampled + resolved (4)
+class HeadlessRendererTest : public ::testing::TestWithParam<int> {
  protected:
   void SetUp() override {
-    renderer_ = CreateHeadlessRenderer("egl", kW, kH, 4);
+    renderer_ = CreateHeadlessRenderer("egl", kW, kH, GetParam());
     box_ = renderer_->AddMesh(BoxRenderMesh(Eigen::Vector3d::Ones()));
     camera_.target = Eigen::Vector3d(0, 0, 0.1);
     camera_.yaw = 0.6;
@@ -77,13 +78,13 @@ class HeadlessRendererTest : public ::testing::Test {
   OrbitCamera camera_;
 };
 
-TEST_F(HeadlessRendererTest, DescribesAnOpenGlCoreContextThroughEgl) {
+TEST_P(HeadlessRendererTest, DescribesAnOpenGlCoreContextThroughEgl) {
   const std::string d = renderer_->Describe();
   EXPECT_NE(d.find("Core Profile"), std::string::npos) << d;
   EXPECT_NE(d.find("EGL"), std::string::npos) << d;
 }
 
-TEST_F(HeadlessRendererTest, ABoxCoversTheProjectedSilhouette) {
+TEST_P(HeadlessRendererTest, ABoxCoversTheProjectedSilhouette) {
   // a red box turned about z and x, seen from above at an angle
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.05, -0.03, 0.15);
@@ -115,7 +116,7 @@ TEST_F(HeadlessRendererTest, ABoxCoversTheProjectedSilhouette) {
   EXPECT_GT(static_cast<double>(both) / either, 0.95) << "red " << red << " overlap " << both << " union " << either;
 }
 
-TEST_F(HeadlessRendererTest, NearerBoxesHideFartherOnesAndTheFloorShows) {
+TEST_P(HeadlessRendererTest, NearerBoxesHideFartherOnesAndTheFloorShows) {
   // a blue box behind a red one on the view axis: only red at the centre, blue beside it
   const Eigen::Vector3d eye = camera_.Eye(), dir = (camera_.target - eye).normalized();
   auto box_at = [&](double along, Eigen::Vector4f rgba, double size) {
@@ -141,7 +142,7 @@ TEST_F(HeadlessRendererTest, NearerBoxesHideFartherOnesAndTheFloorShows) {
   EXPECT_GT(floor[0], 60);
 }
 
-TEST_F(HeadlessRendererTest, RendersTheSameFrameTwice) {
+TEST_P(HeadlessRendererTest, RendersTheSameFrameTwice) {
   DrawItem item;
   item.mesh = box_;
   item.scale = Eigen::Vector3d::Constant(0.2);
@@ -152,6 +153,8 @@ TEST_F(HeadlessRendererTest, RendersTheSameFrameTwice) {
   renderer_->ReadPixels(b);
   EXPECT_EQ(a.rgba, b.rgba);
 }
+
+INSTANTIATE_TEST_SUITE_P(Antialiasing, HeadlessRendererTest, ::testing::Values(0, 4));
 
 }  // namespace
 }  // namespace slip

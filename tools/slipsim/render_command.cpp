@@ -24,7 +24,7 @@ struct RenderOptions {
   std::string scene, out, backend = "auto", framing = "grasp";
   std::vector<std::string> set;
   double fps = 30.0, seconds = -1.0;
-  int width = 1280, height = 720, samples = 4, strip = 0, strip_width = 2400;
+  int width = 1280, height = 720, samples = 0, strip = 0, strip_width = 2400;
   double yaw_deg = NAN, pitch_deg = NAN, distance = NAN;
   bool no_video = false, no_png = false, no_labels = false, json = false, fixed_camera = false;
 };
@@ -201,7 +201,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--distance-m", o->distance, "Camera distance from its target [m]");
   cmd->add_flag("--fixed-camera", o->fixed_camera, "Keep the first frame's camera (default: follow the hand)");
   cmd->add_option("--backend", o->backend, "egl, null (no drawing) or auto (egl, else null with a warning)");
-  cmd->add_option("--samples", o->samples, "MSAA samples (default 4; 0 = off)");
+  cmd->add_option("--samples", o->samples, "MSAA samples (default 0 = none: the strip is smoothed by its downscale anyway; 4 looks better, 3x slower on llvmpipe)");
   cmd->add_flag("--no-video", o->no_video, "Do not write the MP4");
   cmd->add_flag("--no-png", o->no_png, "Do not write the PNG frames (video and strip only)");
   cmd->add_flag("--no-labels", o->no_labels, "No caption on the frames");

@@ -31,7 +31,7 @@ void AddViewCommand(CLI::App& app) {
   cmd->add_option("--model", o->model, "DPM model file for dpm_stopper and the dynamic controllers");
   cmd->add_option("--width", o->width, "Window width [px]");
   cmd->add_option("--height", o->height, "Window height [px]");
-  cmd->add_option("--samples", o->samples, "MSAA samples (default: 4 on a GPU, 0 on Mesa llvmpipe)");
+  cmd->add_option("--samples", o->samples, "MSAA samples, 0 = none (default: 4 on a GPU, none on Mesa llvmpipe, where it costs 3x)");
   cmd->add_option("--speed", o->speed, "Simulated seconds per wall second, 0.1..1 (slow motion below 1)");
   cmd->add_flag("--paused", o->paused, "Start paused");
   cmd->add_flag("--no-hud", [o](int64_t) { o->hud = false; }, "Start without the HUD (H toggles it)");

@@ -1,7 +1,8 @@
 #pragma once
 // The OpenGL 3.3 core backend (private to engine/render). Needs a current context (EGL or GLFW),
-// loaded through libepoxy. Draws into its own multisampled framebuffer (offscreen: read back with
-// ReadPixels) or into the context's default framebuffer (a window).
+// loaded through libepoxy. Draws the scene into its own framebuffer (multisampled when asked), then
+// presents it into an output framebuffer (offscreen: read back with ReadPixels) or the context's
+// default framebuffer (a window, where the HUD goes on top).
 
 #include <epoxy/gl.h>
 
@@ -14,8 +15,8 @@ namespace slip::internal {
 
 class GlRenderer final : public Renderer {
  public:
-  /// offscreen: render into an FBO with `samples` MSAA samples; context: what made the context
-  /// (appended to Describe()). Throws ConfigError when the context is older than 3.3 core.
+  /// offscreen: no window (read back with ReadPixels); samples: MSAA samples (0 or 1 = none);
+  /// context: what made the context (appended to Describe()). Throws ConfigError when the context is older than 3.3 core.
   GlRenderer(bool offscreen, int samples, const std::string& context);
   ~GlRenderer() override;
 
@@ -36,6 +37,7 @@ class GlRenderer final : public Renderer {
   };
   void ResizeTargets(int width, int height);
   void DeleteTargets();
+  void Present();
   void DrawMeshes(const Program& p, const std::vector<DrawItem>& items, bool blended_pass);
 
   bool offscreen_;
@@ -44,6 +46,7 @@ class GlRenderer final : public Renderer {
   std::vector<Mesh> meshes_;
   Program lit_, shadow_, floor_, background_;
   GLuint empty_vao_ = 0, floor_vao_ = 0, floor_vbo_ = 0;
+  // scene target (fbo_, multisampled or not) and its resolved output (resolve_fbo_, MSAA only)
   GLuint fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0, resolve_fbo_ = 0, resolve_rb_ = 0;
   int target_w_ = 0, target_h_ = 0;
 };

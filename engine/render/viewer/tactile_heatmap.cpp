@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace slip::viewer {
@@ -31,7 +32,10 @@ void TactileHeatmap(const TactileFrame& frame, const TactileFrame& baseline, int
       draw->AddRectFilled(a, b, Heat(above / full_scale), 2.0f);
       if (cell >= 26.0f) {
         char text[16];
-        std::snprintf(text, sizeof(text), "%.0f", above);
+        if (std::abs(above) >= 1000.0f)
+          std::snprintf(text, sizeof(text), "%.1fk", above / 1000.0f);
+        else
+          std::snprintf(text, sizeof(text), "%.0f", above);
         draw->AddText(ImVec2(a.x + 2, a.y + 2), above > 0.6f * full_scale ? IM_COL32(0, 0, 0, 255) : IM_COL32(200, 200, 200, 255), text);
       }
     }

@@ -23,7 +23,7 @@ namespace slip {
 namespace viewer {
 namespace {
 
-constexpr double kMaxFrameSim = 0.1;       // [s] simulated per frame at most (a slow frame does not snowball)
+constexpr double kMaxFrameSim = 0.25;      // [s] simulated per frame at most (keeps real time down to 4 frames/s)
 constexpr double kMaxStepWall = 0.05;      // [s] wall time spent stepping per frame at most
 
 bool NeedsModel(const std::string& controller) {
@@ -209,15 +209,12 @@ void RunViewer(const ViewerOptions& options) {
   s.scene_index = static_cast<int>(std::find(s.scenes.begin(), s.scenes.end(), first_abs) - s.scenes.begin());
   OpenScene(s, first);  // a bad scene throws before a window opens
 
-  // MSAA costs a software renderer (Mesa llvmpipe) more than the frame itself: off there unless asked
-  auto window = std::make_unique<GlfwWindow>(options.width, options.height, "slipsim view", true,
-                                             options.samples < 0 ? 4 : options.samples);
-  auto renderer = window->CreateRenderer();
+  // MSAA costs a software renderer (Mesa llvmpipe) three times the frame: none there unless asked
+  auto window = std::make_unique<GlfwWindow>(options.width, options.height, "slipsim view", true);
+  auto renderer = window->CreateRenderer(options.samples < 0 ? 4 : options.samples);
   if (options.samples < 0 && renderer->Describe().find("llvmpipe") != std::string::npos) {
     renderer.reset();
-    window.reset();
-    window = std::make_unique<GlfwWindow>(options.width, options.height, "slipsim view", true, 0);
-    renderer = window->CreateRenderer();
+    renderer = window->CreateRenderer(1);
   }
   window->SetVsync(true);
   IMGUI_CHECKVERSION();

@@ -13,7 +13,7 @@ struct ViewerOptions {
   std::string scene;               // scene file; empty = scenes/stop/stop_train_b.yaml
   std::string model;               // DPM model file for the learned controllers (else the scene's)
   int width = 1400, height = 860;  // [px] window
-  int samples = -1;                // MSAA samples of the window; -1 = 4 on a GPU, none on llvmpipe
+  int samples = -1;                // MSAA samples (0 or 1 = none); -1 = 4 on a GPU, none on llvmpipe
   int frames = 0;                  // > 0: draw this many frames, then exit (tests, screenshots)
   std::string screenshot;          // PNG written after the last frame (with --frames) or on P
   double speed = 1.0;              // simulated seconds per wall second, 0.1..1
