@@ -84,9 +84,15 @@ gridsearch() {
   wait
 }
 
+opening_of() {
+  python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['opening_units'])" "$out/gridsearch/$1.json"
+}
+
 collect() {
+  # the openings step 2 found (collect would otherwise grid-search them again)
   "$slipsim" collect --out "$out/dataset.h5" --demos "$demos" --objects train_a,train_b --seed "$seed" \
-    --jobs "$jobs"
+    --open "train_a=$(opening_of train_a),train_b=$(opening_of train_b)" --jobs "$jobs" --json \
+    > "$out/collect.json"
 }
 
 train() {
@@ -134,7 +140,7 @@ make_report() {
 
 step 1 "inspect the UR5, list the objects" models "$root/assets" -- models
 step 2 "grid search of the opening, 8 objects" gridsearch "$root/assets/objects" -- gridsearch
-step 3 "collect $demos demonstrations (seed $seed)" collect "$root/assets" -- collect
+step 3 "collect $demos demonstrations (seed $seed)" collect "$root/assets $out/gridsearch" -- collect
 step 4 "train the DPM" train "$out/dataset.h5" -- train
 step 5 "analyze the DPM on the test split (500 MC passes)" analyze "$out/model.pt $out/dataset.h5" -- analyze
 step 6 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines, lookahead sweep" evaluate \
