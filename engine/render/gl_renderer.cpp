@@ -92,13 +92,14 @@ void main() {
   frag = vec4(mix(base, u_bottom, fade), 1.0);
 })";
 
-// full-screen triangle with a vertical gradient
+// full-screen triangle on the far plane with a vertical gradient (drawn last: the depth test
+// rejects every pixel something else covers before its fragment runs)
 const char* kBackgroundVs = R"(#version 330 core
 out float v_t;
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
   v_t = p.y * 0.5;
-  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+  gl_Position = vec4(p * 2.0 - 1.0, 1.0, 1.0);
 })";
 
 const char* kBackgroundFs = R"(#version 330 core
@@ -330,17 +331,15 @@ void GlRenderer::Draw(const RenderView& view, const std::vector<DrawItem>& items
   const Eigen::Matrix4f VP = view.projection * view.view;
   const Eigen::Vector3f light = view.light_dir.normalized();
 
-  // background
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
-  glUseProgram(background_.id);
-  glUniform3fv(background_.top, 1, view.background_top.data());
-  glUniform3fv(background_.bottom, 1, view.background_bottom.data());
-  glBindVertexArray(empty_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  // opaque items first (the floor and background behind them are rejected by depth)
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-
+  glDisable(GL_BLEND);
+  glUseProgram(lit_.id);
+  glUniformMatrix4fv(lit_.view_proj, 1, GL_FALSE, VP.data());
+  glUniform3fv(lit_.light, 1, light.data());
+  glUniform3fv(lit_.eye, 1, view.eye.data());
+  DrawMeshes(lit_, items, false);
   // floor, then each point of it darkened at most once by the shadows (stencil)
   if (view.floor) {
     glUseProgram(floor_.id);
@@ -368,12 +367,17 @@ void GlRenderer::Draw(const RenderView& view, const std::vector<DrawItem>& items
     glDisable(GL_BLEND);
   }
 
-  // opaque items, then blended ones without depth writes
+  // the background where nothing was drawn (far plane, depth test)
+  glDepthMask(GL_FALSE);
+  glUseProgram(background_.id);
+  glUniform3fv(background_.top, 1, view.background_top.data());
+  glUniform3fv(background_.bottom, 1, view.background_bottom.data());
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+
+  // blended items without depth writes
   glUseProgram(lit_.id);
-  glUniformMatrix4fv(lit_.view_proj, 1, GL_FALSE, VP.data());
-  glUniform3fv(lit_.light, 1, light.data());
-  glUniform3fv(lit_.eye, 1, view.eye.data());
-  DrawMeshes(lit_, items, false);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
