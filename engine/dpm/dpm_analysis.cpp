@@ -67,6 +67,9 @@ DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmDataset& dataset, const s
   std::vector<std::vector<double>> step19(n_targets), step19_mc(n_targets), all_steps(n_targets);
   std::vector<double> sigma_sum(n_targets, 0.0), covered(n_targets, 0.0);
   std::array<double, kDpmHorizon> abs_sum{}, abs_label{}, abs_mc{}, inside{};
+  double inside_raw = 0.0;
+  const double scale = model.interval_scale;
+  a.interval_scale = scale;
   const auto near = [&](double angle, double target_rad) { return std::abs(angle - target_rad) <= c.target_halfwidth; };
 
   // every test window: deterministic prediction, then the MC belief (trunk once, head N times)
@@ -77,12 +80,15 @@ DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmDataset& dataset, const s
     DpmWindowTargets(dataset, s, false, label);
     forward.RunTrunk(window);
     forward.Deterministic(pred);
-    forward.MonteCarlo(c.passes, c.seed + w, belief);
+    forward.MonteCarlo(c.passes, c.seed + w, belief, 1.0);
     for (int k = 0; k < kDpmHorizon; ++k) {
       abs_sum[k] += std::abs(pred[k] - truth[k]);
       abs_label[k] += std::abs(pred[k] - label[k]);
       abs_mc[k] += std::abs(belief.mean[k] - truth[k]);
-      const bool in = truth[k] >= belief.lower95[k] && truth[k] <= belief.upper95[k];
+      inside_raw += truth[k] >= belief.lower95[k] && truth[k] <= belief.upper95[k];
+      const double lo = belief.mean[k] - scale * (belief.mean[k] - belief.lower95[k]);
+      const double hi = belief.mean[k] + scale * (belief.upper95[k] - belief.mean[k]);
+      const bool in = truth[k] >= lo && truth[k] <= hi;
       inside[k] += in;
       for (size_t i = 0; i < n_targets; ++i) {
         if (!near(truth[k], c.targets[i] * M_PI / 180.0)) continue;
@@ -115,6 +121,7 @@ DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmDataset& dataset, const s
     inside_all += inside[k];
   }
   a.coverage95 = inside_all / (n * kDpmHorizon);
+  a.coverage95_raw = inside_raw / (n * kDpmHorizon);
   for (size_t i = 0; i < n_targets; ++i) {
     DpmTargetRow row;
     row.target = c.targets[i] * M_PI / 180.0;

@@ -47,8 +47,10 @@ struct DpmAnalysis {
   std::array<double, kDpmHorizon> mae_per_step{};         // deterministic vs true angle [rad]
   std::array<double, kDpmHorizon> mae_per_step_label{};   // deterministic vs label angle [rad]
   std::array<double, kDpmHorizon> mae_per_step_mc{};      // MC mean vs true angle [rad]
-  std::array<double, kDpmHorizon> coverage95_per_step{};  // share inside the 95 % interval
-  double coverage95 = 0.0;                                // over all steps and windows
+  std::array<double, kDpmHorizon> coverage95_per_step{};  // share inside the belief's 95 % interval
+  double coverage95 = 0.0;                                // over all steps and windows (calibrated)
+  double coverage95_raw = 0.0;                            // the same with the raw MC quantiles
+  double interval_scale = 1.0;                            // the model's calibration factor
   std::vector<double> fig5_errors;                        // [rad] step 19, every pass of every window
   int fig5_windows = 0;
   std::vector<DpmTargetRow> targets;

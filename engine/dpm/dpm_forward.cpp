@@ -127,7 +127,7 @@ void DpmForward::Deterministic(std::array<double, kDpmHorizon>& angles) noexcept
   for (int k = 0; k < kDpmHorizon; ++k) angles[k] = n.target_mean + n.target_scale * y_[k];
 }
 
-void DpmForward::MonteCarlo(int passes, uint64_t seed, DpmBelief& belief) noexcept {
+void DpmForward::MonteCarlo(int passes, uint64_t seed, DpmBelief& belief, double interval_scale) noexcept {
   passes = std::clamp(passes, 1, max_passes_);
   last_passes_ = passes;
   const double p = model_.architecture.dropout;
@@ -176,6 +176,7 @@ void DpmForward::MonteCarlo(int passes, uint64_t seed, DpmBelief& belief) noexce
   const int lo = static_cast<int>(std::floor(0.025 * (passes - 1)));
   const int hi = static_cast<int>(std::ceil(0.975 * (passes - 1)));
   const int m_lo = lo + 1, m_hi = passes - hi;
+  const double scale = interval_scale < 0.0 ? model_.interval_scale : interval_scale;
   std::fill(sum_.begin(), sum_.end(), 0.0);
   std::fill(sum2_.begin(), sum2_.end(), 0.0);
   for (int pass = 0; pass < passes; ++pass) {
@@ -192,8 +193,8 @@ void DpmForward::MonteCarlo(int passes, uint64_t seed, DpmBelief& belief) noexce
     const double mean = sum_[k] / passes;
     belief.mean[k] = mean;
     belief.sigma[k] = std::sqrt(std::max(0.0, sum2_[k] / passes - mean * mean));
-    belief.lower95[k] = low_(m_lo - 1, k);
-    belief.upper95[k] = -high_(m_hi - 1, k);
+    belief.lower95[k] = mean - scale * (mean - low_(m_lo - 1, k));
+    belief.upper95[k] = mean + scale * (-high_(m_hi - 1, k) - mean);
   }
 }
 

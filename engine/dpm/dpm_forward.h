@@ -26,7 +26,8 @@ class DpmForward {
   void Deterministic(std::array<double, kDpmHorizon>& angles) noexcept;
   /// `passes` stochastic passes of the head (clamped to 1..max_passes); fills `belief` [rad].
   /// The passes' angles stay readable in samples() (column n = pass n) until the next call.
-  void MonteCarlo(int passes, uint64_t seed, DpmBelief& belief) noexcept;
+  /// `interval_scale` < 0: the model's (DpmModel::interval_scale); 1 = the raw quantiles.
+  void MonteCarlo(int passes, uint64_t seed, DpmBelief& belief, double interval_scale = -1.0) noexcept;
 
   /// [rad] kDpmHorizon x passes of the latest MonteCarlo call.
   const Eigen::MatrixXf& samples() const noexcept { return samples_; }

@@ -21,7 +21,7 @@ constexpr const char* kDpmInputLayout = "s_minus_baseline[56],d[2];counts;window
 /// Network sizes: 2 LSTM layers -> flatten (window x hidden) -> dense -> ReLU -> dropout -> dense ->
 /// ReLU -> dropout -> dense (kDpmHorizon outputs).
 struct DpmArchitecture {
-  int lstm_hidden = 32;        // units per LSTM layer
+  int lstm_hidden = 64;        // units per LSTM layer
   int lstm_layers = 2;         // fixed at 2 by the paper (checked on load)
   int dense1 = 128;            // units of the first dense layer
   int dense2 = 64;             // units of the second dense layer
@@ -55,6 +55,9 @@ class DpmModel {
   double frame_rate_hz = 100.0;                    // [Hz] the rate of the training data
   std::vector<DpmLstmWeights> lstm;                // lstm_layers entries
   std::array<DpmDenseWeights, 3> dense;            // dense1, dense2, output
+  /// [-] >= 0: the belief's 95 % interval is the MC passes' 2.5..97.5 % quantiles widened about the
+  /// mean by this factor, fitted on the validation split after training (split-conformal); 1 = raw.
+  double interval_scale = 1.0;
   std::string metadata_json;                       // the file's metadata, as stored
 };
 

@@ -94,7 +94,8 @@ std::string DpmModelMetadata(const DpmModel& m) {
          {"features", kDpmFeatures},
          {"window", kDpmWindow},
          {"horizon", kDpmHorizon},
-         {"frame_rate_hz", m.frame_rate_hz}};
+         {"frame_rate_hz", m.frame_rate_hz},
+         {"calibration", {{"interval_scale", m.interval_scale}}}};
   if (!m.metadata_json.empty()) {
     const Json old = Json::parse(m.metadata_json, nullptr, false);
     if (old.is_object() && old.contains("training")) j["training"] = old["training"];
@@ -143,6 +144,8 @@ std::shared_ptr<const DpmModel> LoadDpmModel(const std::string& path) {
   model->metadata_json = meta.toStringRef();
   model->frame_rate_hz = Number(j, "frame_rate_hz", path);
   if (!(model->frame_rate_hz > 0.0)) Fail(path, "frame_rate_hz must be > 0");
+  model->interval_scale = Number(Key(j, "calibration", path, ""), "interval_scale", path, "calibration.");
+  if (!(model->interval_scale >= 0.0)) Fail(path, "calibration.interval_scale must be >= 0");
   const Json& a = Key(j, "architecture", path, "");
   DpmArchitecture& arch = model->architecture;
   arch.lstm_hidden = Integer(a, "lstm_hidden", path, "architecture.");

@@ -1,5 +1,6 @@
 #include "engine/dpm/dpm_training.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -71,6 +72,36 @@ double DpmEvaluateLoss(const DpmModel& model, const DpmDataset& dataset, const D
   const double n = std::max<double>(1.0, static_cast<double>(samples.size()) * kDpmHorizon);
   if (rmse) *rmse = std::sqrt(sum / n);
   return sum / n / (model.normalization.target_scale * model.normalization.target_scale);
+}
+
+double DpmFitIntervalScale(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
+                           const std::vector<DpmSample>& samples, int passes, uint64_t seed, double* raw_coverage) {
+  DpmForward forward(model, passes);
+  Eigen::MatrixXf window(kDpmFeatures, kDpmWindow);
+  DpmBelief b;
+  double label[kDpmHorizon];
+  std::vector<double> ratio;
+  ratio.reserve(samples.size() * kDpmHorizon);
+  for (size_t w = 0; w < samples.size(); ++w) {
+    DpmWindowInput(features, samples[w], model.normalization, window.data());
+    DpmWindowTargets(dataset, samples[w], false, label);
+    forward.RunTrunk(window);
+    forward.MonteCarlo(passes, seed + w, b, 1.0);
+    for (int k = 0; k < kDpmHorizon; ++k) {
+      // how far out the label lies, in units of the raw half-interval on its side
+      const double half = label[k] >= b.mean[k] ? b.upper95[k] - b.mean[k] : b.mean[k] - b.lower95[k];
+      const double off = std::abs(label[k] - b.mean[k]);
+      ratio.push_back(half > 1e-9 ? off / half : (off > 1e-9 ? 1e9 : 0.0));
+    }
+  }
+  if (ratio.empty()) return 1.0;
+  if (raw_coverage) {
+    *raw_coverage = static_cast<double>(std::count_if(ratio.begin(), ratio.end(), [](double r) { return r <= 1.0; })) /
+                    static_cast<double>(ratio.size());
+  }
+  const size_t q = std::min(ratio.size() - 1, static_cast<size_t>(std::ceil(0.95 * static_cast<double>(ratio.size()))) - 1);
+  std::nth_element(ratio.begin(), ratio.begin() + static_cast<long>(q), ratio.end());
+  return ratio[q];
 }
 
 DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
@@ -149,6 +180,9 @@ DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
     for (size_t k = 0; k < params.size(); ++k) params[k].copy_(best_params[k]);
   }
   ExportDpmWeights(net, model);
+  double raw_coverage = 0.0;
+  model.interval_scale =
+      DpmFitIntervalScale(model, dataset, features, split.validation, c.calibration_passes, c.seed, &raw_coverage);
   const DpmEpochReport& b = result.epochs[result.best_epoch - 1];
   nlohmann::json training{{"data_seed", c.data.seed},
                           {"train_share", c.data.split.train},
@@ -175,6 +209,8 @@ DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
                           {"best_epoch", result.best_epoch},
                           {"best_validation_loss", b.validation_loss},
                           {"best_validation_rmse_rad", b.validation_rmse},
+                          {"interval_scale", model.interval_scale},
+                          {"validation_coverage95_raw", raw_coverage},
                           {"seconds", elapsed()}};
   model.metadata_json = nlohmann::json{{"training", training}}.dump();
   model.metadata_json = DpmModelMetadata(model);

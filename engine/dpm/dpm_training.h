@@ -37,6 +37,7 @@ struct DpmTrainConfig {
   double max_seconds = 0.0;        // stop after this much training time (0 = no limit) [s]
   uint64_t seed = 1;               // weight init and batch order
   int threads = 0;                 // LibTorch intra-op threads (0 = all cores)
+  int calibration_passes = 200;    // MC passes per validation window for the interval calibration
 };
 
 struct DpmEpochReport {
@@ -60,6 +61,13 @@ struct DpmTrainResult {
 /// each epoch (batch == batches). Throws ConfigError when the dataset has no training or validation example.
 DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& config,
                         const std::function<void(const DpmEpochReport&, int, int)>& progress = {});
+
+/// The factor that widens the raw MC 95 % intervals about their mean so that 95 % of the label angles
+/// of `samples` (all steps) fall inside (split-conformal calibration on the validation split).
+/// `raw_coverage` (optional): the share inside the raw intervals.
+double DpmFitIntervalScale(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
+                           const std::vector<DpmSample>& samples, int passes, uint64_t seed,
+                           double* raw_coverage = nullptr);
 
 /// Mean squared error of `model` (dropout off) on `samples`, normalized units, and RMSE [rad].
 double DpmEvaluateLoss(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,

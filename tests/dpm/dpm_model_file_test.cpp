@@ -101,9 +101,9 @@ TEST(DpmModelFile, MismatchesAndMissingKeysAreNamed) {
               HasSubstr("normalization.input_mean must list 58 numbers"));
   EXPECT_THAT(LoadError(WriteEdited(dir, [](Json& j) { j["architecture"].erase("dense2"); })),
               HasSubstr("missing key architecture.dense2"));
-  // architecture says 64 hidden units, the tensors have 32
-  EXPECT_THAT(LoadError(WriteEdited(dir, [](Json& j) { j["architecture"]["lstm_hidden"] = 64; })),
-              HasSubstr("weight tensor lstm0_w_ih has shape 128, 58, the architecture needs [256, 58]"));
+  // architecture says 16 hidden units, the tensors have 64
+  EXPECT_THAT(LoadError(WriteEdited(dir, [](Json& j) { j["architecture"]["lstm_hidden"] = 16; })),
+              HasSubstr("weight tensor lstm0_w_ih has shape 256, 58, the architecture needs [64, 58]"));
   EXPECT_THAT(LoadError(WriteEdited(dir, [](Json&) {}, "dense3_b")), HasSubstr("missing weight tensor dense3_b"));
   EXPECT_EQ(LoadError(WriteEdited(dir, [](Json&) {})), "(loaded)");
 }

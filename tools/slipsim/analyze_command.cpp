@@ -98,6 +98,8 @@ void WriteOutputs(const DpmAnalysis& a, const std::filesystem::path& dir, Json& 
   j["test_windows"] = a.test_windows;
   j["passes"] = a.passes;
   j["coverage95"] = a.coverage95;
+  j["coverage95_raw"] = a.coverage95_raw;
+  j["interval_scale"] = a.interval_scale;
   j["per_step"] = steps;
   j["per_target"] = targets;
   j["fig5"] = {{"windows", a.fig5_windows}, {"errors", StatsJson(fig5)}};
@@ -136,8 +138,10 @@ void WriteOutputs(const DpmAnalysis& a, const std::filesystem::path& dir, Json& 
   t << fmt::format("\nPaper: about +-10 deg (+-4 deg inter-quartile) over all 20 steps for targets 60..100 deg.\n");
   t << fmt::format("Fig. 5 (step 19, targets 90 +- 5 deg, {} windows x {} passes): median {:+.2f}, IQR {:+.2f} .. {:+.2f} deg\n",
                    a.fig5_windows, a.passes, fig5.median * kDeg, fig5.q25 * kDeg, fig5.q75 * kDeg);
-  t << fmt::format("Calibration: {:.1f} % of the true angles inside the MC 95 % interval (all steps; the paper "
-                   "did not report it)\n", 100.0 * a.coverage95);
+  t << fmt::format("Calibration (the paper did not report it): {:.1f} % of the true angles inside the belief's 95 % "
+                   "interval over all steps; {:.1f} % inside the raw MC 2.5..97.5 % quantiles, which the model widens "
+                   "by {:.2f} (fitted on the validation split's labels)\n",
+                   100.0 * a.coverage95, 100.0 * a.coverage95_raw, a.interval_scale);
   t << "\n| step | MAE [deg] | MAE vs label [deg] | MC-mean MAE [deg] | in 95 % interval |\n|---|---|---|---|---|\n";
   for (int k = 0; k < kDpmHorizon; ++k)
     t << fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.1f} % |\n", k, a.mae_per_step[k] * kDeg,
