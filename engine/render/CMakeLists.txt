@@ -11,7 +11,7 @@ add_library(slip_render
   render_primitives.cpp
   video_encoder.cpp
 )
-target_link_libraries(slip_render PUBLIC slip_core Eigen3::Eigen PRIVATE PkgConfig::STB)
+target_link_libraries(slip_render PUBLIC slip_core Eigen3::Eigen Threads::Threads PRIVATE PkgConfig::STB)
 if(SLIP_RENDER_GL)
   target_sources(slip_render PRIVATE egl_context.cpp gl_renderer.cpp glfw_window.cpp)
   target_link_libraries(slip_render PRIVATE PkgConfig::EPOXY PkgConfig::GLFW)

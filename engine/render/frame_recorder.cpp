@@ -24,18 +24,57 @@ FrameRecorder::FrameRecorder(const FrameRecorderConfig& config) : config_(config
     ThrowConfigError({config_.folder, 0, "", ""}, "cannot create the output folder", "check the path and permissions");
 }
 
-FrameRecorder::~FrameRecorder() = default;
+FrameRecorder::~FrameRecorder() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+  }
+  changed_.notify_all();
+  if (writer_.joinable()) writer_.join();
+}
+
+void FrameRecorder::WritePngs() {
+  // encode queued frames until told to stop and the queue is empty
+  for (;;) {
+    std::pair<std::string, Image> job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return done_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      job = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    changed_.notify_all();
+    const auto t = std::chrono::steady_clock::now();
+    try {
+      WritePng(job.second, job.first, config_.png_compression);
+    } catch (const ConfigError& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (write_error_.empty()) write_error_ = e.what();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    summary_.png_seconds += Seconds(t);
+  }
+}
 
 void FrameRecorder::Add(const Image& frame, double time, const std::string& strip_label) {
   const int index = summary_.frames++;
   if (config_.png) {
-    const auto t = std::chrono::steady_clock::now();
     char name[32];
     std::snprintf(name, sizeof(name), "frame_%05d.png", index);
     const std::string file = (std::filesystem::path(config_.folder) / name).string();
-    WritePng(frame, file, config_.png_compression);
-    if (index == 0) summary_.first_png = file;
-    summary_.png_seconds += Seconds(t);
+    if (index == 0) {
+      WritePng(frame, file, config_.png_compression);  // a bad folder shows here, on this thread
+      summary_.first_png = file;
+      writer_ = std::thread([this] { WritePngs(); });
+    } else {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return queue_.size() < 4; });
+      if (!write_error_.empty()) ThrowConfigError({config_.folder, 0, "", ""}, write_error_, "check the disk");
+      queue_.emplace_back(file, frame);
+      lock.unlock();
+      changed_.notify_all();
+    }
   }
   if (config_.video && index == 0) {
     const std::string ffmpeg = FindFfmpeg();
@@ -66,6 +105,14 @@ void FrameRecorder::Add(const Image& frame, double time, const std::string& stri
 }
 
 FrameRecorderSummary FrameRecorder::Finish(double t0, double t1, const std::function<std::string(double)>& label) {
+  // the queued PNGs first
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+  }
+  changed_.notify_all();
+  if (writer_.joinable()) writer_.join();
+  if (!write_error_.empty()) ThrowConfigError({config_.folder, 0, "", ""}, write_error_, "check the disk");
   if (video_) {
     const auto t = std::chrono::steady_clock::now();
     if (!video_->Finish()) {

@@ -2,9 +2,14 @@
 // Writes rendered frames: numbered PNGs, an MP4 (when ffmpeg is installed) and a strip of N frames
 // evenly spaced over a time range chosen at the end (e.g. from the slope to the end of a slip),
 // each labelled. Keeps a downscaled copy of every frame for the strip, not the frames themselves.
+// PNGs are encoded on a writer thread (a few frames queued) while the next frame is simulated.
 
+#include <condition_variable>
+#include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -19,7 +24,7 @@ struct FrameRecorderConfig {
   bool png = true;                    // frame_00000.png, ...
   bool video = true;                  // <video_name>.mp4 when ffmpeg is there
   std::string video_name = "video";
-  int png_compression = 2;            // zlib level 1..9 (fast .. small)
+  int png_compression = 1;            // zlib level 1..9 (fast .. small)
   int strip_frames = 0;               // N frames in strip.png; 0 = none
   int strip_width = 2400;             // [px] at most, the strip's frames scaled down to fit
 };
@@ -28,7 +33,7 @@ struct FrameRecorderSummary {
   int frames = 0;
   std::string first_png, video, strip;   // paths written ("" = none)
   std::string video_note;                // why there is no video, if there is none
-  double png_seconds = 0.0;              // [s] wall time spent writing PNGs
+  double png_seconds = 0.0;              // [s] writer-thread time spent encoding PNGs
   double video_seconds = 0.0;            // [s] wall time spent piping to ffmpeg
 };
 
@@ -51,7 +56,15 @@ class FrameRecorder {
     std::string label;
     Image image;
   };
+  void WritePngs();   // the writer thread
+
   FrameRecorderConfig config_;
+  std::thread writer_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::pair<std::string, Image>> queue_;   // (file, frame) to encode
+  bool done_ = false;
+  std::string write_error_;
   std::unique_ptr<VideoEncoder> video_;
   std::vector<Thumb> thumbs_;
   int strip_factor_ = 0;

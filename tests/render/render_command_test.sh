@@ -25,7 +25,7 @@ env PATH=/nonexistent "$slipsim" render "$root/scenes/slip/slip_train_b.yaml" --
 grep -q '"video_note": "ffmpeg not found' "$tmp/b.json" || fail "no note about ffmpeg: $(cat "$tmp/b.json")"
 
 # bad input: exit 2, one line
-for args in "--backend vulkan" "--camera upside_down" "--fps 0"; do
+for args in "--backend vulkan" "--camera upside_down" "--fps 0" "--out /proc/slipsim_no_such_folder"; do
   set +e
   # shellcheck disable=SC2086
   "$slipsim" render "$root/scenes/slip/slip_train_b.yaml" --out "$tmp/c" --seconds 0.1 $args 2> "$tmp/err" > /dev/null
