@@ -25,13 +25,15 @@ env PATH=/nonexistent "$slipsim" render "$root/scenes/slip/slip_train_b.yaml" --
 grep -q '"video_note": "ffmpeg not found' "$tmp/b.json" || fail "no note about ffmpeg: $(cat "$tmp/b.json")"
 
 # bad input: exit 2, one line
-for args in "--backend vulkan" "--camera upside_down" "--fps 0" "--out /proc/slipsim_no_such_folder"; do
+for args in "--backend vulkan" "--camera upside_down" "--fps 0" "--out-dir-unwritable"; do
+  out="$tmp/c"
+  if [ "$args" = "--out-dir-unwritable" ]; then out=/proc/slipsim_no_such_folder; args=""; fi
   set +e
   # shellcheck disable=SC2086
-  "$slipsim" render "$root/scenes/slip/slip_train_b.yaml" --out "$tmp/c" --seconds 0.1 $args 2> "$tmp/err" > /dev/null
+  "$slipsim" render "$root/scenes/slip/slip_train_b.yaml" --out "$out" --seconds 0.1 $args 2> "$tmp/err" > /dev/null
   code=$?
   set -e
-  [ "$code" = 2 ] || fail "$args: exit $code"
-  [ "$(wc -l < "$tmp/err")" = 1 ] || fail "$args: $(cat "$tmp/err")"
+  [ "$code" = 2 ] || fail "$args $out: exit $code"
+  [ "$(wc -l < "$tmp/err")" = 1 ] || fail "$args $out: $(cat "$tmp/err")"
 done
 echo "render: ok"
