@@ -3,7 +3,7 @@ name: stop_object_4
 description: >
   The paper's stopping experiment with object 4 (119 g, deformable; never trained on): full grasp, open 11 units (grid search),
   validate by 5 DPM predictions below 90 deg, 10 deg slope, close the gripper when the DPM's
-  v[19] reaches 90 deg. Train a model first (tools/run reproduce) or set
+  v[2] reaches 90 deg. Train a model first (tools/run reproduce) or set
   controller.params.model=FILE; try --controller oracle_stopper or timed_stopper for the baselines.
 seed: 1
 world:
@@ -27,5 +27,6 @@ controller:
   name: dpm_stopper
   params:
     model: out/reproduce/model.pt
-    lookahead: 19
+    lookahead: 2      # chosen by `slipsim evaluate --lookahead-sweep --objects train_a,train_b`: this
+                      # simulator's loop latency (~40 ms) is far below the paper's robot (l = 19 there)
 metrics: [final_angle_deg, offset_deg, max_angle_deg, stop_time_s, step_latency_p99_us, wall_time_s]

@@ -51,7 +51,7 @@ TEST_F(ExperimentSceneTest, BundledStopSceneSetsRigLatencyAndOffersTheTask) {
   EXPECT_DOUBLE_EQ(c.robot.rig.gripper.max_speed, 0.150);
   EXPECT_NEAR(c.target, M_PI / 2, 1e-12);
   EXPECT_EQ(c.params.values().at("open_units"), "11");
-  EXPECT_EQ(c.params.values().at("lookahead"), "19");
+  EXPECT_EQ(c.params.values().at("lookahead"), "2");
   EXPECT_EQ(c.params.values().at("target_deg"), "90");
 }
 

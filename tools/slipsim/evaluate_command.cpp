@@ -197,9 +197,7 @@ void FindOpening(EvalObject& o) {
 void CalibrateTimed(EvalObject& o, const Options& opt) {
   const double target = opt.target_deg * kDegToRad;
   EvalController timed{"timed", "timed_stopper", {{"close_after_s", fmt::format("{}", kNever)}}, false};
-  Options free = opt;
-  free.max_duration_s = opt.max_duration_s;
-  const Trial slip = RunTrial(TrialConfig(o, timed, free, kCalibrationSeed, 0.0), target, opt.settle_s);
+  const Trial slip = RunTrial(TrialConfig(o, timed, opt, kCalibrationSeed, 0.0), target, opt.settle_s);
   o.calibration_time_to_target = slip.time_to_target;
   if (slip.time_to_target < 0.0) {
     o.close_after = kNever;  // it never reaches the target: never close
