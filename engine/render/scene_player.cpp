@@ -73,6 +73,18 @@ void ScenePlayer::SetController(const std::string& name, const ControllerParams&
   }
 }
 
+void ScenePlayer::SwapControllerLive(const std::string& name, const ControllerParams& params) {
+  if (!experiment_) ThrowConfigError({scene_.file, 0, "", ""}, "no controller in this scene", "open an experiment or slip scene");
+  ControllerParams offered = params;
+  for (const char* key : {"target_deg", "slope_deg", "rate_hz", "open_units"})
+    if (experiment_config_.params.Has(key) && !params.Has(key))
+      offered.Offer(key, experiment_config_.params.Text(key, ""));
+  experiment_->SwapController(name, offered);
+  experiment_config_.controller = name;
+  experiment_config_.params = offered;
+  free_slip_ = false;
+}
+
 void ScenePlayer::SetTarget(double target) {
   if (!experiment_) return;
   experiment_config_.target = target;

@@ -27,6 +27,9 @@ class ScenePlayer {
   void Reset();
   /// Restarts with another controller (registry name) and parameters, keeping the target.
   void SetController(const std::string& name, const ControllerParams& params);
+  /// Swaps the controller between two ticks without a restart (Experiment::SwapController); a
+  /// later Reset keeps it.
+  void SwapControllerLive(const std::string& name, const ControllerParams& params);
   /// Restarts with another goal angle [rad] (offered to the controller as target_deg).
   void SetTarget(double target);
   /// One tick; false once the episode is over (then it does nothing).

@@ -60,6 +60,22 @@ TEST(ScenePlayer, ControllerAndTargetChangesRestartTheEpisode) {
   EXPECT_EQ(player.generation(), g + 4);
 }
 
+TEST(ScenePlayer, LiveSwapKeepsTheEpisodeRunning) {
+  ScenePlayer player(SlipScene(0.2));
+  for (int i = 0; i < 20; ++i) player.Step();
+  const int g = player.generation();
+  const double t = player.time();
+  player.SwapControllerLive("timed_stopper", ControllerParams({{"close_after_s", "1.5"}}, "test"));
+  EXPECT_EQ(player.generation(), g);
+  EXPECT_DOUBLE_EQ(player.time(), t);
+  EXPECT_FALSE(player.free_slip());
+  ASSERT_TRUE(player.Step());
+  EXPECT_GT(player.time(), t);
+  // to or from the oracle needs a restart: refused, the episode goes on
+  EXPECT_THROW(player.SwapControllerLive("oracle_stopper", ControllerParams()), ConfigError);
+  EXPECT_EQ(player.experiment()->config().controller, "timed_stopper");
+}
+
 TEST(ScenePlayer, EveryKindDrawsItsBodiesAndFramesThem) {
   NullRenderer renderer;
   ScenePlayer slip(SlipScene(0.1));

@@ -21,7 +21,7 @@ void AddViewCommand(CLI::App& app) {
   // a build without OpenGL (SLIP_RENDER_GL=OFF): the command exists and says so
   struct ViewerOptions {
     std::string scene, model, screenshot;
-    int width = 0, height = 0, samples = 0, frames = 0;
+    int width = 0, height = 0, samples = 0, frames = 0, belief_passes = 0;
     double speed = 1.0;
     bool paused = false, hud = true;
   };
@@ -29,6 +29,8 @@ void AddViewCommand(CLI::App& app) {
   auto o = std::make_shared<ViewerOptions>();
   cmd->add_option("scene", o->scene, "Scene file (default scenes/stop/stop_train_b.yaml)");
   cmd->add_option("--model", o->model, "DPM model file for dpm_stopper and the dynamic controllers");
+  cmd->add_option("--belief-passes", o->belief_passes,
+                  "MC-dropout passes per frame for dpm_stopper's 95 % band in the HUD (default 50, 0 = none)");
   cmd->add_option("--width", o->width, "Window width [px]");
   cmd->add_option("--height", o->height, "Window height [px]");
   cmd->add_option("--samples", o->samples, "MSAA samples, 0 = none (default: 4 on a GPU, none on Mesa llvmpipe, where it costs 3x)");

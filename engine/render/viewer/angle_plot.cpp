@@ -16,14 +16,18 @@ constexpr ImU32 kTruth = IM_COL32(240, 240, 240, 255), kEstimate = IM_COL32(90, 
 
 void AnglePlot(const std::vector<ExperimentSample>& record, const ControllerTelemetry& telemetry, double target,
                double tick, const AnglePlotStyle& style) {
-  // axes: the last `window` seconds up to now, plus the prediction's horizon ahead
+  // axes: the last `window` seconds up to now on the left 80 %, the prediction's horizon (0.2 s)
+  // magnified on the right 20 %
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 o = ImGui::GetCursorScreenPos();
   const float w = style.width, h = style.height;
   const double now = record.empty() ? 0.0 : record.back().time;
   const double ahead = kPredictionHorizon * 0.01;
-  const double t0 = std::max(0.0, now - style.window), t1 = std::max(style.window, now) + ahead;
-  auto X = [&](double t) { return o.x + static_cast<float>((t - t0) / (t1 - t0)) * w; };
+  const double t0 = now - style.window;
+  auto X = [&](double t) {
+    if (t <= now) return o.x + static_cast<float>((t - t0) / style.window) * 0.8f * w;
+    return o.x + 0.8f * w + static_cast<float>((t - now) / ahead) * 0.2f * w;
+  };
   auto Y = [&](double rad) {
     const double d = std::clamp(rad * kDeg, style.min_deg, style.max_deg);
     return o.y + h - static_cast<float>((d - style.min_deg) / (style.max_deg - style.min_deg)) * h;

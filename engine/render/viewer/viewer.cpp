@@ -59,6 +59,9 @@ void OpenScene(ViewerState& s, const std::string& file) {
     overrides.push_back("experiment.target_deg=" + std::to_string(s.target_deg));
     if (!s.options.model.empty() && plain.controller && NeedsModel(plain.controller->name))
       overrides.push_back("controller.params.model=" + s.options.model);
+    if (s.options.belief_passes > 0 && plain.controller && plain.controller->name == "dpm_stopper" &&
+        !plain.controller->params.count("belief_passes"))
+      overrides.push_back("controller.params.belief_passes=" + std::to_string(s.options.belief_passes));
   } else if (plain.slip && !object.empty()) {
     overrides.push_back("slip.object=" + object);
     if (const auto n = BundledOpeningUnits(object)) overrides.push_back("slip.open_units=" + std::to_string(*n));
@@ -94,13 +97,19 @@ void OpenScene(ViewerState& s, const std::string& file) {
 void ChooseController(ViewerState& s, const std::string& name) {
   ControllerParams params({}, "viewer");
   if (NeedsModel(name) && !s.model.empty()) params.Set("model", s.model);
+  if (name == "dpm_stopper" && s.options.belief_passes > 0)
+    params.Set("belief_passes", std::to_string(s.options.belief_passes));
   try {
-    s.player->SetController(name, params);
+    if (s.swap_live) {
+      s.player->SwapControllerLive(name, params);
+    } else {
+      s.player->SetController(name, params);
+      s.recorded_episode = false;
+    }
     s.message.clear();
   } catch (const ConfigError& e) {
     s.message = e.what();
   }
-  s.recorded_episode = false;
 }
 
 void ResetCamera(ViewerState& s) {

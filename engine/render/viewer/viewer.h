@@ -12,6 +12,7 @@ namespace slip {
 struct ViewerOptions {
   std::string scene;               // scene file; empty = scenes/stop/stop_train_b.yaml
   std::string model;               // DPM model file for the learned controllers (else the scene's)
+  int belief_passes = 50;          // MC-dropout passes per frame for dpm_stopper's band (0 = no band)
   int width = 1400, height = 860;  // [px] window
   int samples = -1;                // MSAA samples (0 or 1 = none); -1 = 4 on a GPU, none on llvmpipe
   int frames = 0;                  // > 0: draw this many frames, then exit (tests, screenshots)

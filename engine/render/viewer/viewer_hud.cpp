@@ -43,6 +43,7 @@ void SimulationPanel(ViewerState& s) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("Simulation");
+  ImGui::PushItemWidth(230.0f);
   // play, pause, step, speed, reset
   if (ImGui::Button(s.paused ? "Play (space)" : "Pause (space)")) s.paused = !s.paused;
   ImGui::SameLine();
@@ -71,6 +72,11 @@ void SimulationPanel(ViewerState& s) {
       }
       if (StringCombo("controller", &s.controller_index, s.controllers))
         ChooseController(s, s.controllers[s.controller_index]);
+      ImGui::SameLine();
+      ImGui::Checkbox("live", &s.swap_live);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("swap the controller between two ticks instead of restarting the episode\n"
+                          "(a stopper swapped in mid-slip starts its grasp procedure from its first phase)");
     }
   } catch (const ConfigError& e) {
     s.message = e.what();
@@ -108,6 +114,7 @@ void SimulationPanel(ViewerState& s) {
     ImGui::TextColored(ImVec4(1, 0.6f, 0.4f, 1), "%s", s.message.c_str());
     ImGui::PopTextWrapPos();
   }
+  ImGui::PopItemWidth();
   ImGui::End();
 }
 

@@ -36,6 +36,7 @@ struct ViewerState {
   std::string model;                     // DPM model for the learned controllers ("" = none known)
   std::vector<EpisodeResult> results;
   bool recorded_episode = false;         // this episode's result is in `results`
+  bool swap_live = false;                // controller changes swap between ticks instead of restarting
 
   OrbitCamera camera;
   std::string framing = "grasp";
