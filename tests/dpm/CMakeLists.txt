@@ -5,3 +5,7 @@ slip_add_test(slip_dpm_tests unit
 slip_add_test(slip_dpm_sim_tests sim
   SOURCES dpm_collect_test.cpp
   LIBS slip_dpm)
+# its own executable: it replaces malloc to count allocations
+slip_add_test(slip_dpm_alloc_tests unit
+  SOURCES dpm_predictor_alloc_test.cpp
+  LIBS slip_dpm slip_torch)
