@@ -7,6 +7,8 @@ namespace slip {
 namespace {
 
 constexpr std::uint8_t kObjectGrasped = static_cast<std::uint8_t>(GripperObjectStatus::kStoppedClosing);
+constexpr double kSlopeTolerance = 0.5 * M_PI / 180.0;  // [rad] the wrist counts as at the slope
+constexpr double kSlopeTimeout = 1.0;                   // [s] hand over at the latest after this
 
 }  // namespace
 
@@ -18,6 +20,7 @@ GraspProcedureConfig GraspProcedureConfig::FromParams(const ControllerParams& p)
   c.settle = p.Number("settle_s", c.settle, 0.0, 60.0);
   c.validation_frames = p.Integer("validation_frames", c.validation_frames, 0, 1000);
   c.validation_timeout = p.Number("validation_timeout_s", c.validation_timeout, 0.01, 600.0);
+  c.hand_over_after_slope = p.Flag("hand_over_after_slope", c.hand_over_after_slope);
   return c;
 }
 
@@ -27,6 +30,7 @@ const char* GraspPhaseName(GraspPhase phase) {
     case GraspPhase::kRelease: return "release";
     case GraspPhase::kOpen: return "open";
     case GraspPhase::kValidate: return "validate";
+    case GraspPhase::kSlope: return "slope";
     case GraspPhase::kSlip: return "slip";
     case GraspPhase::kDone: return "stopped";
     case GraspPhase::kAborted: return "aborted";
@@ -91,7 +95,7 @@ Command GraspProcedure::Step(const Observation& obs, bool frame_valid) noexcept 
       // consecutive valid frames, then the initial slope hands over to the controller
       if (obs.tactile_fresh) valid_streak_ = frame_valid ? valid_streak_ + 1 : 0;
       if (valid_streak_ >= config_.validation_frames) {
-        enter(GraspPhase::kSlip);
+        enter(config_.hand_over_after_slope ? GraspPhase::kSlope : GraspPhase::kSlip);
         slope_time_ = obs.time;
         Command c;
         c.arm_mode = ArmMode::kToolRotation;
@@ -101,6 +105,11 @@ Command GraspProcedure::Step(const Observation& obs, bool frame_valid) noexcept 
       if (in_phase > config_.validation_timeout) enter(GraspPhase::kAborted);
       return Command::Hold();
     }
+    case GraspPhase::kSlope:
+      // the wrist reached the slope (from the TCP pose): the controller takes over
+      if (std::abs(obs.tool_rotation - config_.slope) <= kSlopeTolerance || in_phase >= kSlopeTimeout)
+        enter(GraspPhase::kSlip);
+      return Command::Hold();
     case GraspPhase::kSlip:
     case GraspPhase::kDone:
     case GraspPhase::kAborted:

@@ -25,10 +25,15 @@ struct GraspProcedureConfig {
   int validation_frames = 5;           ///< consecutive fresh frames the validation must accept
   double validation_timeout = 2.0;     ///< [s] without a valid streak: the procedure aborts
   double slope = 10.0 * M_PI / 180.0;  ///< [rad] initial slope of the wrist (tool rotation)
+  /// Hand over once the wrist has reached the slope (|tool rotation - slope| <= 0.5 deg, at most 1 s),
+  /// as the paper's sequence and its training data (which start after the slope) have it; false:
+  /// hand over when the slope is commanded.
+  bool hand_over_after_slope = true;
   double grasp_timeout = 2.0;          ///< [s] without gOBJ = 2 after the grasp command: abort
 
   /// Reads `open_units`, `slope_deg`, `release_wait_s`, `settle_s`, `validation_frames`,
-  /// `validation_timeout_s` (defaults above; the scene offers open_units and slope_deg).
+  /// `validation_timeout_s`, `hand_over_after_slope` (defaults above; the scene offers open_units and
+  /// slope_deg).
   static GraspProcedureConfig FromParams(const ControllerParams& params);
 };
 
@@ -37,6 +42,7 @@ enum class GraspPhase : std::uint8_t {
   kRelease,    ///< holding the full grasp while the person lets go
   kOpen,       ///< opening n units, settling
   kValidate,   ///< counting consecutive valid frames
+  kSlope,      ///< slope commanded, the wrist turning to it
   kSlip,       ///< slope commanded: the controller's own logic runs (the procedure holds)
   kDone,       ///< the controller finished (e.g. it closed the gripper)
   kAborted,    ///< grasp or validation failed: holds

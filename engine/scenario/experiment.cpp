@@ -155,7 +155,8 @@ ExperimentMetrics Experiment::Metrics() const {
       m.max_orientation_drift = std::max(m.max_orientation_drift, std::abs(s.angle - turn_angle));
       m.orientation_turn = std::max(m.orientation_turn, std::abs(s.tool_rotation - turn_tool));
     }
-    if (m.slip_start_time < 0.0 && std::string(s.phase) == "slip") m.slip_start_time = s.time;
+    if (m.slip_start_time < 0.0 && (std::strcmp(s.phase, "slope") == 0 || std::strcmp(s.phase, "slip") == 0))
+      m.slip_start_time = s.time;
   }
   if (!record_.empty()) m.final_angle = record_.back().angle;
   m.offset = m.final_angle - target_;

@@ -60,7 +60,8 @@ struct ExperimentMetrics {
   double max_angle = 0.0;                  // [rad]
   double target = 0.0;                     // [rad] the goal at the end (events may change it)
   double stop_time = -1.0;                 // [s] when the controller commanded the stop; -1 = never
-  double slip_start_time = -1.0;           // [s] first tick in the controller's "slip" phase; -1 = never
+  double slip_start_time = -1.0;           // [s] first tick in the controller's "slope" or "slip" phase
+                                           // (the initial slope was commanded); -1 = never
   double max_tool_rotation = 0.0;          // [rad] |tool rotation| reached
   double max_orientation_drift = 0.0;      // [rad] max |angle - its value at the reference| from then on
                                            // (the keep-orientation metric); the reference: the start of

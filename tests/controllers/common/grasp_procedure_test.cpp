@@ -46,15 +46,40 @@ TEST(GraspProcedureTest, RunsThePaperSequence) {
   // gOBJ = 2 from 0.1 s, then 0.5 s release wait; 0.3 s settle, then 5 valid frames
   EXPECT_NEAR(open_tick * 0.01, 0.1 + 0.5, 0.011);
   EXPECT_NEAR(slope_tick * 0.01, open_tick * 0.01 + 0.3 + 0.05, 0.021);
-  EXPECT_TRUE(g.slipping());
+  // the controller takes over once the wrist is at the slope (0.5 deg)
+  EXPECT_EQ(g.phase(), GraspPhase::kSlope);
+  int hand_over = -1;
+  for (int i = slope_tick + 1; i < 200 && hand_over < 0; ++i) {
+    EXPECT_EQ(g.Step(obs[i], true).arm_mode, ArmMode::kHold);
+    if (g.slipping()) hand_over = i;
+  }
+  ASSERT_GT(hand_over, 0);
+  EXPECT_NEAR(obs[hand_over].tool_rotation, 10.0 * M_PI / 180.0, 0.5 * M_PI / 180.0);
+  EXPECT_GT(std::abs(obs[hand_over - 1].tool_rotation - 10.0 * M_PI / 180.0), 0.5 * M_PI / 180.0);
+  slope_tick = hand_over;
   EXPECT_EQ(g.grasp_position(), 200);
   EXPECT_EQ(g.open_position(), 191);
-  EXPECT_NEAR(g.slope_time(), slope_tick * 0.01, 1e-12);
+  EXPECT_LT(g.slope_time(), obs[hand_over].time);
   // the procedure holds from here; a close ends it
   EXPECT_FALSE(g.Step(obs[slope_tick + 1], true).gripper_write);
   c = g.Close(obs[slope_tick + 2], 255, 255);
   EXPECT_EQ(c.gripper_position, 255);
   EXPECT_EQ(g.phase(), GraspPhase::kDone);
+}
+
+TEST(GraspProcedureTest, CanHandOverWhenTheSlopeIsCommanded) {
+  const auto obs = testing::MakeObservations({}, 200);
+  GraspProcedureConfig config = Config();
+  config.hand_over_after_slope = false;
+  GraspProcedure g;
+  g.Reset(config, obs[0]);
+  for (int i = 1; i < 200; ++i)
+    if (g.Step(obs[i], true).arm_mode == ArmMode::kToolRotation) {
+      EXPECT_TRUE(g.slipping());
+      EXPECT_NEAR(g.slope_time(), obs[i].time, 1e-12);
+      return;
+    }
+  ADD_FAILURE() << "no slope";
 }
 
 TEST(GraspProcedureTest, InvalidFramesRestartTheStreakAndTimeOut) {

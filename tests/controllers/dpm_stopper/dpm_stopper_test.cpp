@@ -43,7 +43,10 @@ TEST(DpmStopperTest, ClosesWhenThePredictionAtTheLookaheadReachesTheTarget) {
   const int stop = RunUntilStop(at80, obs);
   ASSERT_GT(stop, 0);
   EXPECT_NEAR(at80.Telemetry().stop_time, obs[stop].time, 1e-12);
-  EXPECT_NEAR(at80.Telemetry().stop_time, at80.procedure().slope_time() + 0.01, 1e-9);
+  // the tick after the hand-over (the wrist at the slope, 0.5 deg)
+  EXPECT_GT(at80.Telemetry().stop_time, at80.procedure().slope_time());
+  EXPECT_NEAR(obs[stop - 1].tool_rotation, 10.0 * kDeg, 0.5 * kDeg);
+  EXPECT_GT(std::abs(obs[stop - 2].tool_rotation - 10.0 * kDeg), 0.5 * kDeg);
   EXPECT_TRUE(at80.Telemetry().has_prediction);
   EXPECT_NEAR(at80.Telemetry().prediction[19], 1.45, 1e-5);
   EXPECT_NEAR(at80.Telemetry().estimate, 0.5, 1e-5);
