@@ -34,7 +34,8 @@ bool EglContext::Init(EGLDisplay display, const std::string& platform, std::stri
   if (!eglInitialize(display, &major, &minor)) return fail("eglInitialize failed");
   if (!eglBindAPI(EGL_OPENGL_API)) return fail("no desktop OpenGL API");
   const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
-  const bool surfaceless = HasExtension(extensions, "EGL_KHR_surfaceless_context");
+  // SLIPSIM_EGL_PBUFFER=1 takes the pbuffer path even where a context needs no surface (to test it)
+  const bool surfaceless = HasExtension(extensions, "EGL_KHR_surfaceless_context") && !std::getenv("SLIPSIM_EGL_PBUFFER");
   const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                    EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
   EGLConfig config = nullptr;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "engine/render/camera.h"
 #include "engine/render/render_primitives.h"
@@ -152,6 +153,23 @@ TEST_P(HeadlessRendererTest, RendersTheSameFrameTwice) {
   renderer_->Draw(ViewOf(camera_), {item});
   renderer_->ReadPixels(b);
   EXPECT_EQ(a.rgba, b.rgba);
+}
+
+// the fallback of EGL implementations without surfaceless contexts: a pbuffer, then the same pixels
+TEST(HeadlessRendererPbuffer, RendersThroughAPbufferContext) {
+  setenv("SLIPSIM_EGL_PBUFFER", "1", 1);
+  auto renderer = CreateHeadlessRenderer("egl", kW, kH);
+  unsetenv("SLIPSIM_EGL_PBUFFER");
+  EXPECT_NE(renderer->Describe().find("pbuffer"), std::string::npos) << renderer->Describe();
+  OrbitCamera camera;
+  camera.distance = 1.0;
+  DrawItem item;
+  item.mesh = renderer->AddMesh(BoxRenderMesh(Eigen::Vector3d::Constant(0.2)));
+  item.rgba = Eigen::Vector4f(0.9f, 0.05f, 0.05f, 1.0f);
+  renderer->Draw(ViewOf(camera), {item});
+  Image image;
+  renderer->ReadPixels(image);
+  EXPECT_TRUE(IsRed(image.At(kW / 2, kH / 2)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Antialiasing, HeadlessRendererTest, ::testing::Values(0, 4));

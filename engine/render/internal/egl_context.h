@@ -2,7 +2,9 @@
 // A headless OpenGL 3.3 core context through EGL (private to engine/render). Tries, in order: a
 // hardware EGL device (EGL_EXT_platform_device, e.g. a GPU without X), Mesa's surfaceless platform
 // (EGL_MESA_platform_surfaceless: llvmpipe on a CPU-only machine), any EGL device, then the default
-// display with a 16x16 pbuffer. SLIPSIM_EGL_PLATFORM=device|surfaceless|default forces one.
+// display. Contexts are made current without a surface where EGL_KHR_surfaceless_context allows,
+// else with a 16x16 pbuffer. SLIPSIM_EGL_PLATFORM=device|surfaceless|default forces a platform,
+// SLIPSIM_EGL_PBUFFER=1 the pbuffer.
 
 #include <epoxy/egl.h>
 
