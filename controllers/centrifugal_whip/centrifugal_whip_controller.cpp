@@ -47,6 +47,9 @@ void CentrifugalWhipController::Reset(const RobotDescription& robot, const Obser
 double CentrifugalWhipController::SwingProfile(double t) const noexcept {
   // the swing's reference: speed ramps up at `ramp_acceleration` to `speed`; the servo target leads it
   // by the servo's braking distance v^2 / (2 a) so the servo runs at the reference speed
+  // at the servo's own limits: the target at the swing's end (the servo's trapezoid, no streaming)
+  if (config_.ramp_acceleration >= robot_.joint_acceleration_limit && config_.speed >= robot_.joint_speed_limit)
+    return std::abs(config_.swing);
   const double a = config_.ramp_acceleration, v_max = config_.speed;
   const double t_ramp = v_max / a;
   const double v = std::min(v_max, a * t);
@@ -82,6 +85,7 @@ Command CentrifugalWhipController::Step(const Observation& obs) noexcept {
       c = grasp_.Step(obs, estimator_.Ready() && estimator_.Current() < config_.validation);
       telemetry_.phase = grasp_.phase_name();
       if (grasp_.slipping()) {
+        estimator_.LockForceReference();  // validated at the opening: the grip the DPM was trained at
         stage_ = Stage::kWhip;
         start_ = obs.joint_positions;
         whip_start_ = obs.time;

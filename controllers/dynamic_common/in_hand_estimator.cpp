@@ -1,5 +1,6 @@
 #include "controllers/dynamic_common/in_hand_estimator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "controllers/dpm_stopper/dpm_model_cache.h"
@@ -18,6 +19,8 @@ InHandEstimatorConfig InHandEstimatorFromParams(const ControllerParams& params, 
   c.oracle = source == "oracle";
   c.model = params.Text("model", "");
   c.lookahead = params.Integer("lookahead", c.lookahead, 0, kPredictionHorizon - 1);
+  c.median_frames = params.Integer("median_frames", c.oracle ? 1 : c.median_frames, 1, 15);
+  c.force_normalize = params.Flag("force_normalize", c.force_normalize);
   c.convention_slope = params.Number("convention_slope_deg", 10.0, 0.0, 45.0) * M_PI / 180.0;
   if (!c.oracle && c.model.empty())
     throw ConfigError(params.source() + ": " + controller +
@@ -38,6 +41,11 @@ void InHandEstimator::Reset(const Observation& first) {
   prediction_.fill(0.0);
   ready_ = false;
   last_time_ = -1.0;
+  ring_count_ = ring_next_ = 0;
+  current_ = ahead_ = 0.0;
+  pad_sum_.fill(0.0);
+  pad_ref_.fill(0.0);
+  baseline_ = first.tactile_baseline;
   if (dpm_) dpm_->Reset(first.tactile_baseline);
   Update(first);
 }
@@ -54,14 +62,54 @@ void InHandEstimator::Update(const Observation& obs) noexcept {
     last_angle_ = angle;
     last_time_ = obs.time;
     ready_ = true;
+    Publish();
     return;
   }
   if (!obs.tactile_fresh) return;
-  dpm_->Push(obs.tactile);
+  // each pad's counts above its baseline, scaled to the locked reference grip
+  TactileFrame frame = obs.tactile;
+  for (int p = 0; p < kTactilePads; ++p) {
+    double sum = 0.0;
+    for (int i = 0; i < kTaxelsPerPad; ++i) {
+      const int k = p * kTaxelsPerPad + i;
+      sum += static_cast<double>(frame.s[k]) - baseline_.s[k];
+    }
+    pad_sum_[p] = sum;
+    if (!(config_.force_normalize && pad_ref_[p] > 0.0 && sum > 0.05 * pad_ref_[p])) continue;
+    const double scale = pad_ref_[p] / sum;
+    for (int i = 0; i < kTaxelsPerPad; ++i) {
+      const int k = p * kTaxelsPerPad + i;
+      const double above = (static_cast<double>(frame.s[k]) - baseline_.s[k]) * scale;
+      frame.s[k] = static_cast<uint16_t>(std::clamp(std::lround(baseline_.s[k] + above), 0L, 65535L));
+    }
+  }
+  dpm_->Push(frame);
   if (!dpm_->Ready()) return;
   const std::array<double, kDpmHorizon>& v = dpm_->Predict();
   for (int k = 0; k < kPredictionHorizon; ++k) prediction_[k] = v[k] - config_.convention_slope;
   ready_ = true;
+  Publish();
+}
+
+void InHandEstimator::LockForceReference() noexcept {
+  for (int p = 0; p < kTactilePads; ++p) pad_ref_[p] = std::max(0.0, pad_sum_[p]);
+}
+
+void InHandEstimator::Publish() noexcept {
+  // a short median: the DPM's single-frame outliers do not reach the decisions
+  now_ring_[ring_next_] = prediction_[0];
+  ahead_ring_[ring_next_] = prediction_[config_.lookahead];
+  const int n = config_.median_frames;
+  ring_next_ = (ring_next_ + 1) % n;
+  ring_count_ = std::min(ring_count_ + 1, n);
+  auto median = [&](const std::array<double, kMaxMedian>& ring) {
+    std::array<double, kMaxMedian> v = ring;
+    const int mid = ring_count_ / 2;
+    std::nth_element(v.begin(), v.begin() + mid, v.begin() + ring_count_);
+    return v[mid];
+  };
+  current_ = median(now_ring_);
+  ahead_ = median(ahead_ring_);
 }
 
 }  // namespace slip

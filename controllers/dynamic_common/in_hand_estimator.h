@@ -21,9 +21,13 @@ struct InHandEstimatorConfig {
   std::string model;                           // DPM model file or registered name (required unless oracle)
   double convention_slope = 10.0 * M_PI / 180.0;  // [rad] the training data's initial slope
   int lookahead = 5;                           // prediction step the controller decides on [0..19]
+  int median_frames = 5;                       // decisions use the median of the last this many frames
+                                               // (default 1 for the oracle)
+  bool force_normalize = true;                 // scale each pad's counts to the grip the DPM was trained at
 };
 
-/// Reads `estimator` (dpm | oracle), `model`, `lookahead` and `convention_slope_deg`; throws
+/// Reads `estimator` (dpm | oracle), `model`, `lookahead`, `median_frames`, `force_normalize` and
+/// `convention_slope_deg`; throws
 /// ConfigError naming `controller` when the DPM has no model file.
 InHandEstimatorConfig InHandEstimatorFromParams(const ControllerParams& params, const std::string& controller);
 
@@ -43,11 +47,15 @@ class InHandEstimator {
   /// Feeds a fresh tactile frame to the DPM (or the oracle's angle); allocation-free.
   void Update(const Observation& obs) noexcept;
   bool Ready() const noexcept { return ready_; }
-  /// [rad] in-hand angle now (the prediction's first step).
-  double Current() const noexcept { return prediction_[0]; }
-  /// [rad] in-hand angle at the decision step `lookahead`.
-  double Ahead() const noexcept { return prediction_[config_.lookahead]; }
-  /// [rad] in-hand angle for the next kPredictionHorizon frames.
+  /// The grip is the one the DPM was trained at (the grid-searched opening, just validated): from now on
+  /// each pad's counts above baseline are scaled to the sum it has now, so a tighter or looser grip
+  /// changes the pattern's scale only, not what the DPM reads (the static taxels are linear in force).
+  void LockForceReference() noexcept;
+  /// [rad] in-hand angle now (median of the latest frames' first prediction step).
+  double Current() const noexcept { return current_; }
+  /// [rad] in-hand angle at the decision step `lookahead` (median over the latest frames).
+  double Ahead() const noexcept { return ahead_; }
+  /// [rad] in-hand angle for the next kPredictionHorizon frames (the latest frame's, unfiltered).
   const std::array<double, kPredictionHorizon>& prediction() const noexcept { return prediction_; }
   /// [s] the frame period the prediction steps are spaced by.
   double step_period() const noexcept { return step_period_; }
@@ -55,7 +63,16 @@ class InHandEstimator {
  private:
   InHandEstimatorConfig config_;
   std::unique_ptr<DpmPredictor> dpm_;
+  static constexpr int kMaxMedian = 15;
+  void Publish() noexcept;                     // medians of the latest predictions
+
   std::array<double, kPredictionHorizon> prediction_{};
+  std::array<double, kMaxMedian> now_ring_{}, ahead_ring_{};
+  int ring_count_ = 0, ring_next_ = 0;
+  double current_ = 0.0, ahead_ = 0.0;
+  std::array<double, kTactilePads> pad_sum_{};     // [counts] latest frame's sum above baseline per pad
+  std::array<double, kTactilePads> pad_ref_{};     // [counts] locked reference (0 = not locked)
+  TactileFrame baseline_;
   bool ready_ = false;
   double step_period_ = 0.01;
   double last_angle_ = 0.0, last_time_ = -1.0;  // oracle: finite-difference rate

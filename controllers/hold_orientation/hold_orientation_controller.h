@@ -23,17 +23,28 @@ struct HoldOrientationConfig {
   GraspProcedureConfig grasp;               // open_units, slope_deg (10 deg), ...
   double validation = 80.0 * M_PI / 180.0;   // [rad] in-hand estimates below it validate (the DPM's 90 deg)
   double hold_tilt = 30.0 * M_PI / 180.0;    // [rad] phi0: the world tilt to keep
-  double turn = 100.0 * M_PI / 180.0;        // [rad] how far the wrist turns while holding
-  double turn_rate = 20.0 * M_PI / 180.0;    // [rad/s]
+  double turn = 92.0 * M_PI / 180.0;         // [rad] how far the wrist turns while holding
+  double turn_rate = 20.0 * M_PI / 180.0;    // [rad/s] nominal wrist rate
+  double rate_gain = 3.0;                    // [1/s] wrist rate added per radian of world-tilt error
+  double max_turn_rate = 45.0 * M_PI / 180.0;  // [rad/s]
+  double catch_after = 0.3;                  // [s] after the slope: the DPM misreads its transient
   int catch_units = 3;                       // [units] tighter than the opening to catch the object at phi0
+  int hold_start_units = 2;                  // [units] the integral's start above the opening
   double catch_time = 0.3;                   // [s] it settles before the wrist turns
   double kp = 0.3;                           // [units/deg] of world-tilt error
   double ki = 1.5;                           // [units/(deg s)]
-  int grip_range = 4;                        // [units] the law stays within the opening -/+ this
+  double deadband = 0.0;                     // [rad] errors within it count as zero (DPM noise)
+  double error_limit = 6.0 * M_PI / 180.0;   // [rad] errors are clipped to +-this (the DPM's outliers)
+  int tighten_units = 4;                     // [units] the law stays within opening - loosen .. + tighten
+  int loosen_units = 1;                      // (a few units looser and the pads lose the object)
+  double trust_max = 85.0 * M_PI / 180.0;    // [rad] in-hand estimates above it are not trusted to loosen
+                                             // (the DPM underreads past ~95 deg, which would loosen more)
   double final_hold = 0.5;                   // [s] closed after the turn before "done"
 };
 
-/// Reads every key above (degrees as *_deg, rates as *_deg_s), the estimator's and the grasp's.
+/// Reads hold_tilt_deg, turn_deg, turn_rate_deg_s, rate_gain_per_s, max_turn_rate_deg_s, catch_after_s, catch_units, catch_s, kp_units_per_deg,
+/// ki_units_per_deg_s, deadband_deg, error_limit_deg, hold_start_units, tighten_units, loosen_units, trust_max_deg, final_hold_s, validation_deg, the estimator's and
+/// the grasp procedure's keys.
 HoldOrientationConfig HoldOrientationFromParams(const ControllerParams& params);
 
 class HoldOrientationController final : public Controller {
@@ -55,6 +66,8 @@ class HoldOrientationController final : public Controller {
   double since_ = 0.0;               // [s] start of the current stage
   double tool_start_ = 0.0;          // [rad] tool rotation when the hold began
   double tool_command_ = 0.0;        // [rad] latest commanded tool rotation
+  double turned_ = 0.0;              // [rad] turned since the hold began
+  double rate_ = 0.0;                // [rad/s] current wrist rate
   double integral_ = 0.0;            // [deg s] of world-tilt error
   double setpoint_ = 0.0;            // [rad] phi0: the world tilt kept
   int position_ = 0;                 // latest written gripper position register

@@ -3,9 +3,10 @@ name: dynamic_keep_orientation
 description: >
   Dynamic experiment (a) of the paper (Fig. 4, top): Training B is grasped, opened 9 units (grid search)
   and given the 10 deg slope; it slips until the DPM-estimated world tilt reaches 30 deg, is caught
-  there, then the wrist turns back by 100 deg at 20 deg/s while the grip (the position register, within
-  +-4 units of the opening) is loosened and tightened so that slip keeps the object's world orientation
-  (the DPM's in-hand angle + the tool rotation from the TCP pose). Metric: max_orientation_drift_deg
+  there, then the wrist turns back by 92 deg at a nominal 20 deg/s (slower when the object lags, faster
+  when it runs ahead) while the grip (the position register, -1..+4 units around the opening) is loosened
+  and tightened so that slip keeps the object's world orientation (the DPM's in-hand angle + the tool
+  rotation from the TCP pose). Metric: max_orientation_drift_deg
   from the start of the hold. Try --set controller.params.estimator=oracle for the ground-truth baseline.
 seed: 1
 world:
@@ -30,7 +31,9 @@ controller:
   params:
     model: out/reproduce/model.pt
     hold_tilt_deg: 30
-    turn_deg: 100
+    turn_deg: 92
     turn_rate_deg_s: 20
+    rate_gain_per_s: 3
+    hold_start_units: 2
     lookahead: 5
 metrics: [final_angle_deg, max_tool_rotation_deg, max_orientation_drift_deg, step_latency_p99_us, wall_time_s]

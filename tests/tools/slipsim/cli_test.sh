@@ -127,5 +127,24 @@ assert ca["offsets_deg"] == cb["offsets_deg"] and len(ca["offsets_deg"]) == 2, (
 assert ca["oracle"] is True and a["objects"][0]["opening_units"] == 12
 PY
 
+# bench: a missing model is one line and exit 2; the same seeds give the same results (oracle, short)
+expect_bad bench_missing_model "$tmp/none.pt: no such model file" bench --model "$tmp/none.pt"
+"$slipsim" bench --estimator oracle --duration-s 2 --json >"$tmp/b1.json" 2>/dev/null
+check "bench exit 0" test $? -eq 0
+"$slipsim" bench --estimator oracle --duration-s 2 --json >"$tmp/b2.json" 2>/dev/null
+check "bench deterministic and complete" python3 - "$tmp/b1.json" "$tmp/b2.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+names = [e["experiment"] for e in a["experiments"]]
+assert names == ["stop_train_b", "keep_orientation", "centrifugal"], names
+for x, y in zip(a["experiments"], b["experiments"]):
+    rx, ry = dict(x["results"]), dict(y["results"])
+    for k in ("wall_time_s", "real_time_factor", "step_latency_p50_us", "step_latency_p99_us", "step_latency_max_us"):
+        rx.pop(k, None); ry.pop(k, None)
+    assert rx == ry, (rx, ry)
+    assert x["real_time_factor"] > 0 and x["step_latency_p99_us"] >= x["step_latency_p50_us"] >= 0
+    assert x["results"]["oracle"] is True
+PY
+
 echo "cli: $passes passed, $fails failed"
 test "$fails" -eq 0
