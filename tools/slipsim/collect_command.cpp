@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -60,6 +61,8 @@ void RunCollect(const CollectOptions& o) {
       throw ConfigError("--open " + spec + ": UNITS is not a number");
     }
   }
+  // fail before minutes of simulation if the file cannot be written
+  if (!std::ofstream(o.out, std::ios::app)) throw ConfigError(o.out + ": cannot create the file (does the folder exist?)");
   const auto t0 = std::chrono::steady_clock::now();
   ProgressBar bar(!o.quiet);
   std::string phase;
