@@ -6,5 +6,6 @@ slip_add_test(slip_controller_tests unit
   LIBS slip_controllers)
 slip_add_test(slip_dynamic_controller_tests scene
   SOURCES centrifugal_whip/centrifugal_whip_controller_test.cpp dynamic_common/dynamic_controller_contract_test.cpp
+          dynamic_common/in_hand_estimator_test.cpp
           hold_orientation/hold_orientation_controller_test.cpp
   LIBS slip_controllers slip_scenario)
