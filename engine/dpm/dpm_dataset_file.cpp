@@ -75,7 +75,10 @@ void WriteAttr(hid_t obj, const char* name, const std::string& v, const std::str
 void WriteData(hid_t group, const char* name, hid_t mem_type, hid_t file_type, int rank, const hsize_t* dims,
                const void* data, const std::string& path) {
   Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
-  Handle set(H5Dcreate2(group, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  // no modification times: the same demonstrations give the same bytes
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(dcpl, false);
+  Handle set(H5Dcreate2(group, name, file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
   if (!set.ok()) Fail(path, std::string("cannot create dataset ") + name);
   if (dims[0] > 0) Check(H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path, name);
 }
@@ -148,11 +151,13 @@ void WriteDpmDataset(const std::string& path, const DpmDataset& ds) {
   WriteAttr(file, "objects", objects, path);
   WriteAttr(file, "demos", static_cast<int64_t>(ds.demos.size()), path);
   WriteAttr(file, "generator", std::string("slipsim collect " SLIP_VERSION), path);
-  Handle demos(H5Gcreate2(file, "demos", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_obj_track_times(gcpl, false);
+  Handle demos(H5Gcreate2(file, "demos", H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);
   for (size_t k = 0; k < ds.demos.size(); ++k) {
     const DpmDemonstration& d = ds.demos[k];
     const std::string name = fmt::format("{:04d}", k);
-    Handle g(H5Gcreate2(demos, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Handle g(H5Gcreate2(demos, name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);
     if (!g.ok()) Fail(path, "cannot create group demos/" + name);
     WriteAttr(g, "object", d.object, path);
     WriteAttr(g, "opening_units", int64_t{d.opening_units}, path);

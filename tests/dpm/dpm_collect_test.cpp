@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_dataset_file.h"
 #include "engine/dpm/dpm_model_file.h"
@@ -34,6 +37,16 @@ TEST(DpmCollect, DemonstrationsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(one.demos[i].static_frames, two.demos[i].static_frames);
     EXPECT_EQ(one.demos[i].true_angle, two.demos[i].true_angle);
   }
+  // and so does the file, byte for byte (no HDF5 modification times)
+  testing::TempDir dir;
+  auto bytes = [&](const DpmCollectResult& r, const std::string& name) {
+    DpmDataset ds;
+    ds.demos = r.demos;
+    WriteDpmDataset(dir.Path(name), ds);
+    std::ifstream in(dir.Path(name), std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes(one, "one.h5"), bytes(two, "two.h5"));
   // each demo varies (seeded) and records until past 180 deg, at 100 Hz, with its own baseline
   EXPECT_NE(one.demos[0].grasp_offset, one.demos[1].grasp_offset);
   for (const DpmDemonstration& d : one.demos) {
