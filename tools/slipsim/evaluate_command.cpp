@@ -409,7 +409,7 @@ void Evaluate(const Options& opt) {
       if (controllers[ci].name == "timed_stopper") label += fmt::format(" t={:.2f}s", objects[oi].close_after);
       fmt::print("{:<10} {:>4} {:<22} {:>+9.2f} {:>8.2f} {:>9.2f} {:>9.2f} {:>5}/{}{}{}\n", objects[oi].name,
                  objects[oi].opening, label, s.mean * kRadToDeg, s.std * kRadToDeg, s.mean_abs * kRadToDeg,
-                 s.max_abs * kRadToDeg, s.stopped, opt.trials, s.failed ? fmt::format(" ({} failed)", s.failed) : "",
+                 s.max_abs * kRadToDeg, s.stopped, opt.trials - s.no_slip, s.failed ? fmt::format(" ({} failed)", s.failed) : "",
                  s.no_slip ? fmt::format(" ({} without slip left out)", s.no_slip) : "");
     }
   for (const auto& s : summary)
