@@ -37,6 +37,7 @@ struct Options {
   double target_deg = 90.0;
   std::string controller = "dpm_stopper";
   std::vector<std::string> params;
+  int lookahead = 2;  // the dpm_stopper's l: chosen by the sweep on the training objects
   bool baselines = false;
   bool lookahead_sweep = false;
   int threads = 0;
@@ -268,6 +269,9 @@ std::vector<EvalController> Controllers(const Options& opt) {
   if (opt.controller == "dpm_stopper") {
     if (opt.model.empty()) throw ConfigError("evaluate: the dpm_stopper needs --model MODEL.pt (from `slipsim train`)");
     main.params.emplace_back("model", opt.model);
+    const bool given = std::any_of(opt.params.begin(), opt.params.end(),
+                                   [](const std::string& p) { return p.rfind("lookahead=", 0) == 0; });
+    if (!given && !opt.lookahead_sweep) main.params.emplace_back("lookahead", std::to_string(opt.lookahead));
   }
   if (opt.lookahead_sweep) {
     if (opt.controller != "dpm_stopper") throw ConfigError("--lookahead-sweep: only for --controller dpm_stopper");
@@ -361,6 +365,11 @@ void Evaluate(const Options& opt) {
       }
       nlohmann::json jc = StatsJson(stats[oi][ci]);
       jc["controller"] = controllers[ci].label;
+      nlohmann::json params = nlohmann::json::object();
+      for (const auto& [k, v] : controllers[ci].params) params[k] = v;
+      if (controllers[ci].name == "timed_stopper" && !params.contains("close_after_s"))
+        params["close_after_s"] = fmt::format("{:.4f}", o.close_after);
+      jc["params"] = params;
       jc["oracle"] = controllers[ci].oracle;
       if (controllers[ci].oracle) jc["oracle_notice"] = kOracleNotice;
       jc["offsets_deg"] = offsets;
@@ -430,6 +439,10 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--target-deg", o->target_deg, "Target angle [deg]")->capture_default_str();
   cmd->add_option("--controller", o->controller, "Controller to evaluate (a registry name)")->capture_default_str();
   cmd->add_option("--param", o->params, "A parameter of that controller, key=value (repeatable)");
+  cmd->add_option("--lookahead", o->lookahead,
+                  "The dpm_stopper's l (0..19; chosen by --lookahead-sweep on train_a,train_b: 2)")
+      ->check(CLI::Range(0, 19))
+      ->capture_default_str();
   cmd->add_flag("--baselines", o->baselines, "Also run the oracle (upper bound) and timed (open-loop) baselines");
   cmd->add_flag("--lookahead-sweep", o->lookahead_sweep, "The dpm_stopper at every lookahead l = 0..19");
   cmd->add_option("-j,--jobs,--threads", o->threads, "Worker threads (default: all cores); results do not depend on it");
