@@ -70,9 +70,9 @@ void DrawLabel(Image& image, int x, int y, const std::string& text, int scale, s
   fill_rect(x - pad, y - pad, x + w + pad, y + h, {0, 0, 0, 255}, 0.55f);
   for (int q = 0; q < quads; ++q) {
     const float* v = reinterpret_cast<const float*>(buffer + q * 64);
-    const float qx0 = v[0], qy0 = v[1], qx1 = v[8], qy1 = v[9];
-    fill_rect(x + static_cast<int>(qx0 * scale), y + static_cast<int>(qy0 * scale), x + static_cast<int>(qx1 * scale),
-              y + static_cast<int>(qy1 * scale), colour, 1.0f);
+    const float k = static_cast<float>(scale);
+    fill_rect(x + static_cast<int>(v[0] * k), y + static_cast<int>(v[1] * k), x + static_cast<int>(v[8] * k),
+              y + static_cast<int>(v[9] * k), colour, 1.0f);
   }
 }
 

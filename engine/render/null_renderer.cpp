@@ -27,7 +27,7 @@ void NullRenderer::ReadPixels(Image& out) {
   // the background gradient, as the GL backend clears it
   out = Image(last_view_.width, last_view_.height);
   for (int y = 0; y < out.height; ++y) {
-    const float t = out.height > 1 ? static_cast<float>(y) / (out.height - 1) : 0.0f;
+    const float t = out.height > 1 ? static_cast<float>(y) / static_cast<float>(out.height - 1) : 0.0f;
     const Eigen::Vector3f c = (1.0f - t) * last_view_.background_top + t * last_view_.background_bottom;
     for (int x = 0; x < out.width; ++x) {
       uint8_t* p = out.At(x, y);
