@@ -114,9 +114,12 @@ void Render(const RenderOptions& o) {
   next_frame = 1.0 / o.fps;
   for (bool more = true; more;) {
     more = player.Step();
-    if (const Experiment* e = player.experiment(); e && slope_time < 0.0 && !e->record().empty() &&
-                                                   std::string(e->record().back().phase) == "slip")
-      slope_time = player.time();
+    // the strip starts when the wrist starts its initial slope (phase "slope", or "slip" for
+    // controllers without a slope phase)
+    if (const Experiment* e = player.experiment(); e && slope_time < 0.0 && !e->record().empty()) {
+      const std::string phase = e->record().back().phase;
+      if (phase == "slope" || phase == "slip") slope_time = player.time();
+    }
     if (player.time() + 1e-9 >= next_frame) {
       grab();
       next_frame += 1.0 / o.fps;
