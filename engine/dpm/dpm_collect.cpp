@@ -128,6 +128,7 @@ DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmColle
     p.opening_units = result.openings.at(object);
     p.seconds = c.max_seconds;
     p.stop_past_180 = true;
+    p.stall_seconds = c.stall_seconds;
     p.baseline_frames = c.baseline_frames;
     const SlipResult r = RunSlip(rig, p);
     if (!r.failed) {

@@ -29,6 +29,7 @@ struct DpmCollectConfig {
   double friction_range = 0.01;             // relative friction [-]
   double baseline_spread = 15.0;            // per-taxel baseline sigma [counts]
   double max_seconds = 8.0;                 // give up on a demo that has not passed 180 deg by then [s]
+  double stall_seconds = 1.0;               // or that turned under 0.5 deg in this long: it sticks [s]
   int baseline_frames = 10;                 // open-gripper frames averaged into the baseline
 };
 

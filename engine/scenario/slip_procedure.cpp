@@ -94,6 +94,11 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
   const double start_angle = rig.truth().angle - p.slope;
   rig.CommandToolRotation(p.slope);
   const int steps = static_cast<int>(std::llround(p.seconds / rig_config.world.dt));
+  // stall check: the angle at the start of the current window; the first window starts once the
+  // wrist has turned the slope (plus two UR cycles)
+  const double slope_time = std::abs(p.slope) / kSlipRigToolRotationRate + 0.02;
+  double window_start_time = slope_time, window_start_angle = 0.0;
+  bool window_open = false;
   for (int i = 0; i < steps; ++i) {
     if (rig.Step() == StepStatus::kFailed) return fail("slip");
     const SlipRigTruth& truth = rig.truth();
@@ -115,6 +120,15 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
     if (progress && i % 100 == 0) progress(static_cast<double>(i) / steps);
     // the first recorded frame past 180 deg ends the run (the recording shows the whole turn)
     if (p.stop_past_180 && !r.samples.empty() && r.samples.back().angle >= M_PI) break;
+    if (p.stall_seconds > 0.0 && t >= window_start_time) {
+      if (window_open && angle - window_start_angle < p.stall_angle) {
+        r.stalled = true;
+        break;
+      }
+      window_open = true;
+      window_start_angle = angle;
+      window_start_time = t + p.stall_seconds;
+    }
   }
   return r;
 }

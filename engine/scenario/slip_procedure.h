@@ -20,6 +20,10 @@ struct SlipProcedureConfig {
   double slope = 10.0 * M_PI / 180.0;    // initial slope of the wrist [rad]
   double seconds = 7.0;                  // free slip after the slope starts [s]
   bool stop_past_180 = false;            // end with the first frame past 180 deg (SlipSample::angle)
+  double stall_seconds = 0.0;            // > 0: end once the object turned less than stall_angle in this
+                                         // long, counted from the slope's end (it sticks) [s]
+  double stall_angle = 0.5 * M_PI / 180.0;  // [rad] (the slowest creep that still turned 180 deg within
+                                         // 8 s, Training A at its opening, is 1.2 deg/s)
   double settle = 0.3;                   // after each gripper command [s]
   int validation_frames = 5;             // consecutive tactile frames with both pads in contact
   int baseline_frames = 0;               // frames averaged into SlipResult::baseline before the grasp
@@ -46,6 +50,7 @@ struct SlipResult {
   uint8_t commanded_position = 0;        // what "open n" wrote
   std::array<double, 2> force_at_slope{};  // pad forces when the slope started [N]
   bool validated = false;                // both pads felt the object before the slope
+  bool stalled = false;                  // ended early by stall_seconds
   TactileFrame baseline;                 // open-gripper baseline (baseline_frames > 0): the rounded mean
                                          // [counts] of those frames, d = 0, time = the last one's [s]
   bool failed = false;

@@ -13,7 +13,6 @@ namespace {
 
 constexpr double kRayBackoff = 0.005;      // rays start this far behind the pad surface [m]
 constexpr double kRayLength = 0.035;       // [m]
-constexpr double kToolRotationRate = 1.0;  // initial-slope wrist speed about the grasp axis [rad/s]
 
 std::string AssetPath(const std::string& relative) { return std::string(SLIP_SOURCE_DIR) + "/assets/" + relative; }
 
@@ -251,7 +250,7 @@ void SlipRig::DriveArm() {
       servo_->CommandPosition(std::vector<double>(joint_targets_.begin(), joint_targets_.end()));
     } else {
       // the tool turns about the grasp axis through the pads' midpoint (the initial slope)
-      const double step = kToolRotationRate * servo_->config().control_period;
+      const double step = kSlipRigToolRotationRate * servo_->config().control_period;
       tool_rotation_ += std::clamp(tool_rotation_target_ - tool_rotation_, -step, step);
       const Eigen::Isometry3d X_W_pads = X_W_tool_start_ * X_tool_pads_;
       Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();

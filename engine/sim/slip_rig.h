@@ -27,6 +27,9 @@
 
 namespace slip {
 
+/// How fast CommandToolRotation turns the tool about the grasp axis (the initial slope) [rad/s].
+constexpr double kSlipRigToolRotationRate = 1.0;
+
 struct SlipRigConfig {
   WorldConfig world;                       // 1 ms step, 100 PGS iterations (50 run 1.5x faster but
                                            // move the grid-searched openings by a unit)

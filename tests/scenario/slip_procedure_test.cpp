@@ -44,6 +44,26 @@ TEST(SlipProcedureTest, OpeningUnitsLowerTheForceGraduallyAndLargerOpeningsSlipF
   }
 }
 
+TEST(SlipProcedureTest, AStickingObjectEndsTheRunEarlyASlippingOneDoesNot) {
+  // a full grasp (0 units open) sticks after the slope: stopped after the first stall window
+  SlipProcedureConfig stuck;
+  stuck.opening_units = 0;
+  stuck.seconds = 6.0;
+  stuck.stall_seconds = 1.0;
+  const SlipResult s = RunSlip(TrainB(), stuck);
+  ASSERT_FALSE(s.failed) << s.failure;
+  EXPECT_TRUE(s.stalled);
+  ASSERT_FALSE(s.samples.empty());
+  EXPECT_LT(s.samples.back().time, 2.5);
+  // at its grid-searched opening Training B slips through 180 deg without a stall
+  SlipProcedureConfig slips = stuck;
+  slips.opening_units = 9;
+  slips.stop_past_180 = true;
+  const SlipResult r = RunSlip(TrainB(), slips);
+  EXPECT_FALSE(r.stalled);
+  EXPECT_GT(r.time_to_180, 0.0);
+}
+
 TEST(SlipProcedureTest, SameSeedSameSlipOtherSeedOtherNoise) {
   SlipProcedureConfig p;
   p.opening_units = 12;
