@@ -189,11 +189,16 @@ def _bench(page, results):
     b = _load(path)
     page.heading("Headless benchmark (slipsim bench)")
     rows = []
-    for e in b.get("experiments", []):
-        rows.append([e.get("name", e.get("scene", "")), fmt(e.get("real_time_factor"), 1),
-                     fmt(e.get("step_latency_p50_us"), 1), fmt(e.get("step_latency_p99_us"), 1),
-                     fmt(e.get("offset_deg", e.get("result")), 1)])
-    page.table(["experiment", "real-time factor", "Step p50 [us]", "Step p99 [us]", "offset [deg]"], rows)
+    for e in b["experiments"]:
+        r = e["results"]
+        rows.append([e["experiment"], r["controller"] + (" (ORACLE)" if r["oracle"] else ""), fmt(e["simulated_s"], 1),
+                     fmt(e["real_time_factor"], 1), fmt(e["physics_share"] * 100, 0, " %"),
+                     fmt(e["step_latency_p50_us"], 1), fmt(e["step_latency_p99_us"], 1),
+                     fmt(r["final_angle_deg"], 1), fmt(r["offset_deg"], 1), fmt(r.get("max_orientation_drift_deg"), 1)])
+    page.table(["experiment", "controller", "simulated [s]", "real-time factor", "physics share", "Step p50 [us]",
+                "Step p99 [us]", "final angle [deg]", "offset [deg]", "orientation drift [deg]"], rows)
+    page.paragraph(f"Estimator: {b['estimator']}; model {fmt(b['model'])}. The same seed gives the same results "
+                   "(a CLI test runs it twice).", "note")
 
 
 def _strips(page, results):
