@@ -15,18 +15,7 @@
 #include "engine/core/config_error.h"
 #include "tests/controllers/test_dpm_models.h"
 #include "tests/controllers/synthetic_observations.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/support/allocation_counter.h"
 
 namespace slip {
 namespace {
@@ -78,9 +67,9 @@ TEST(BuiltinControllersTest, EveryControllerKeepsTheContract) {
     b->Reset(robot, obs[0]);
     long allocations = 0;
     for (size_t i = 1; i < obs.size(); ++i) {
-      const long before = g_allocations.load();
+      const long before = testing_support::Allocations();
       const Command ca = a->Step(obs[i]);
-      allocations += g_allocations.load() - before;
+      allocations += testing_support::Allocations() - before;
       const Command cb = b->Step(obs[i]);
       ASSERT_TRUE(Finite(ca)) << "tick " << i;
       ASSERT_TRUE(Same(ca, cb)) << "tick " << i;

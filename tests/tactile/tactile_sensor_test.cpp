@@ -13,19 +13,7 @@
 
 #include "engine/tactile/tactile_sensor.h"
 #include "tests/tactile/cylinder_contact.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// count every allocation of this test program (Step must make none)
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/support/allocation_counter.h"
 
 namespace slip {
 namespace {
@@ -262,9 +250,9 @@ TEST_F(TactileSensorTest, StepDoesNotAllocate) {
   pad0.slip_velocity = {0.05, 0.0};
   const PadContactInput pad1 = PadContactInput::NoContact();
   sensor.Step(0.0, pad0, pad1);
-  const long before = g_allocations.load();
+  const long before = testing_support::Allocations();
   for (int n = 1; n <= 1000; ++n) sensor.Step(Time(n), pad0, pad1);
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(testing_support::Allocations(), before);
 }
 
 }  // namespace

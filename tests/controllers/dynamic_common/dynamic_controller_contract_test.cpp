@@ -15,18 +15,7 @@
 #include "engine/core/config_error.h"
 #include "engine/scenario/experiment.h"
 #include "tests/controllers/test_dpm_models.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/support/allocation_counter.h"
 
 namespace slip {
 namespace {
@@ -75,9 +64,9 @@ TEST_P(DynamicControllerContract, FiniteAllocationFreeDeterministic) {
   long allocations = 0;
   int writes = 0;
   for (size_t i = 1; i < obs.size(); ++i) {
-    const long before = g_allocations.load();
+    const long before = testing_support::Allocations();
     const Command ca = a->Step(obs[i]);
-    allocations += g_allocations.load() - before;
+    allocations += testing_support::Allocations() - before;
     const Command cb = b->Step(obs[i]);
     ASSERT_TRUE(Finite(ca)) << "tick " << i;
     EXPECT_EQ(ca.arm_mode, cb.arm_mode) << "tick " << i;
@@ -95,8 +84,8 @@ TEST_P(DynamicControllerContract, FiniteAllocationFreeDeterministic) {
 INSTANTIATE_TEST_SUITE_P(Dynamic, DynamicControllerContract,
                          ::testing::Values(Case{"hold_orientation", "dpm"}, Case{"hold_orientation", "oracle"},
                                            Case{"centrifugal_whip", "dpm"}, Case{"centrifugal_whip", "oracle"}),
-                         [](const auto& info) {
-                           return std::string(info.param.controller) + "_" + info.param.estimator;
+                         [](const auto& test_info) {
+                           return std::string(test_info.param.controller) + "_" + test_info.param.estimator;
                          });
 
 TEST(DynamicControllerContract, LearnedControllersNeedAModel) {
