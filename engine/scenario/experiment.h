@@ -93,6 +93,9 @@ class Experiment {
   const SimRobot& robot() const { return *robot_; }
   const SlipRig& rig() const { return robot_->rig(); }
   const Controller& controller() const { return *controller_; }
+  /// The running controller, for its own side channels between ticks (the keyboard controller's
+  /// thread-safe event queue); never for stepping it.
+  Controller& controller() { return *controller_; }
   const Observation& observation() const { return loop_->observation(); }
   const std::vector<ExperimentSample>& record() const { return record_; }
   double time() const { return robot_->time(); }

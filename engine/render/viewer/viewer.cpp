@@ -120,8 +120,8 @@ void ResetCamera(ViewerState& s) {
 bool KeyboardKey(ViewerState& s, int key) {
   Experiment* e = s.player->experiment();
   if (!e) return false;
-  // the keyboard controller's queue is thread-safe; Experiment hands out the controller const only
-  auto* keyboard = const_cast<KeyboardController*>(dynamic_cast<const KeyboardController*>(&e->controller()));
+  // the keyboard controller's event queue is thread-safe
+  auto* keyboard = dynamic_cast<KeyboardController*>(&e->controller());
   if (!keyboard) return false;
   switch (key) {
     case GLFW_KEY_UP: return keyboard->Push(KeyboardEvent::kCloseUnit);
