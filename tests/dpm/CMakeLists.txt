@@ -1,5 +1,5 @@
 slip_add_test(slip_dpm_tests unit
-  SOURCES dpm_features_test.cpp dpm_samples_test.cpp dpm_forward_test.cpp dpm_predictor_test.cpp dpm_model_file_test.cpp
+  SOURCES dpm_analysis_test.cpp dpm_features_test.cpp dpm_samples_test.cpp dpm_forward_test.cpp dpm_predictor_test.cpp dpm_model_file_test.cpp
           dpm_dataset_file_test.cpp
   LIBS slip_dpm slip_torch)
 slip_add_test(slip_dpm_sim_tests sim
