@@ -74,11 +74,7 @@ Command CentrifugalWhipController::Brake(const Observation& obs) noexcept {
 
 Command CentrifugalWhipController::Step(const Observation& obs) noexcept {
   estimator_.Update(obs);
-  if (estimator_.Ready()) {
-    telemetry_.estimate = estimator_.Current() + obs.tool_rotation;
-    telemetry_.has_prediction = true;
-    for (int k = 0; k < kPredictionHorizon; ++k) telemetry_.prediction[k] = estimator_.prediction()[k];
-  }
+  estimator_.PublishTo(telemetry_, obs.tool_rotation);
   Command c;
   switch (stage_) {
     case Stage::kGrasp:

@@ -112,4 +112,11 @@ void InHandEstimator::Publish() noexcept {
   ahead_ = median(ahead_ring_);
 }
 
+void InHandEstimator::PublishTo(ControllerTelemetry& telemetry, double tool_rotation) const noexcept {
+  if (!ready_) return;
+  telemetry.estimate = current_ + tool_rotation;
+  telemetry.has_prediction = true;
+  telemetry.prediction = prediction_;
+}
+
 }  // namespace slip

@@ -59,6 +59,9 @@ class InHandEstimator {
   const std::array<double, kPredictionHorizon>& prediction() const noexcept { return prediction_; }
   /// [s] the frame period the prediction steps are spaced by.
   double step_period() const noexcept { return step_period_; }
+  /// Once Ready: writes the world-tilt estimate (in-hand + `tool_rotation` [rad]) and the prediction
+  /// into a controller's telemetry.
+  void PublishTo(ControllerTelemetry& telemetry, double tool_rotation) const noexcept;
 
  private:
   InHandEstimatorConfig config_;

@@ -105,11 +105,7 @@ Command HoldOrientationController::Regulate(const Observation& obs) noexcept {
 
 Command HoldOrientationController::Step(const Observation& obs) noexcept {
   estimator_.Update(obs);
-  telemetry_.estimate = estimator_.Ready() ? WorldTilt(obs, estimator_.Current()) : telemetry_.estimate;
-  if (estimator_.Ready()) {
-    telemetry_.has_prediction = true;
-    for (int k = 0; k < kPredictionHorizon; ++k) telemetry_.prediction[k] = estimator_.prediction()[k];
-  }
+  estimator_.PublishTo(telemetry_, obs.tool_rotation);  // the world tilt, as WorldTilt
   Command c;
   switch (stage_) {
     case Stage::kGrasp:
