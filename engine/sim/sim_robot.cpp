@@ -24,10 +24,21 @@ RobotDescription SimRobot::Describe() const {
   d.tick_rate_hz = config_.tick_rate_hz;
   d.arm_control_rate_hz = config_.rig.control_rate_hz;
   d.tactile_rate_hz = config_.rig.tactile.frame_rate_hz;
+  // joint limits and speed from the arm's URDF (known once connected; the UR5's before)
   for (int j = 0; j < kArmJoints; ++j) {
     const double limit = j == 2 ? M_PI : 2.0 * M_PI;
     d.joint_lower[j] = -limit;
     d.joint_upper[j] = limit;
+  }
+  if (rig_) {
+    const RobotModel& arm = rig_->arm_model();
+    const std::vector<int> movable = arm.MovableJoints();
+    for (int j = 0; j < kArmJoints && j < static_cast<int>(movable.size()); ++j) {
+      const JointModel& joint = arm.joints[movable[j]];
+      d.joint_lower[j] = joint.lower;
+      d.joint_upper[j] = joint.upper;
+      if (joint.velocity_limit > 0.0) d.joint_speed_limit = std::min(d.joint_speed_limit, joint.velocity_limit);
+    }
   }
   return d;
 }
@@ -59,9 +70,8 @@ void SimRobot::Disconnect() noexcept { rig_.reset(); }
 
 double SimRobot::time() const { return rig_ ? rig_->time() - t0_ : 0.0; }
 
-double SimRobot::ToolRotation() const {
+double SimRobot::ToolRotation(const Eigen::Matrix3d& R_BT) const {
   // rotation of the tool since the start about the grasp axis, from the actual TCP pose
-  const Eigen::Matrix3d R_BT = rig_->kinematics().Forward(Eigen::Map<const JointVector>(rig_->arm_joints().data())).linear();
   const Eigen::Matrix3d R_rel = R_BT_start_.transpose() * R_BT;  // in the start tool frame
   const Eigen::Vector3d axis = rig_->X_tool_pads().linear().col(0);
   const Eigen::AngleAxisd aa(R_rel);
@@ -77,7 +87,7 @@ void SimRobot::Fill(Observation& obs) const {
     obs.joint_velocities[j] = qd[j];
   }
   obs.X_BT = rig_->kinematics().Forward(Eigen::Map<const JointVector>(q.data()));
-  obs.tool_rotation = ToolRotation();
+  obs.tool_rotation = ToolRotation(obs.X_BT.linear());
   obs.gripper = rig_->gripper_status();
   obs.tactile = rig_->tactile().frame();
   obs.tactile_fresh = fresh_;

@@ -49,7 +49,7 @@ class SimRobot final : public RobotInterface {
 
  private:
   void Fill(Observation& obs) const;
-  double ToolRotation() const;
+  double ToolRotation(const Eigen::Matrix3d& R_BT) const;  // [rad], R_BT: tool0 in the arm base
 
   SimRobotConfig config_;
   std::unique_ptr<SlipRig> rig_;

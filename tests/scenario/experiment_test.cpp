@@ -68,6 +68,17 @@ TEST(ExperimentTest, TicksAtTheControlRateAndHoldsAFullGrasp) {
   EXPECT_TRUE(std::isnan(made->last_.oracle.in_hand_angle));
 }
 
+TEST(ExperimentTest, TheRobotDescribesTheArmsUrdfLimits) {
+  GraspAndHold* made = nullptr;
+  const ControllerRegistry registry = TestRegistry(&made);
+  Experiment e(TrainB(0.1), registry);
+  const RobotDescription d = e.robot().Describe();
+  EXPECT_NEAR(d.joint_upper[0], 2.0 * M_PI, 1e-9);   // assets/robots/ur5: +-2 pi, elbow +-pi, pi rad/s
+  EXPECT_NEAR(d.joint_lower[2], -M_PI, 1e-9);
+  EXPECT_NEAR(d.joint_speed_limit, M_PI, 1e-9);
+  EXPECT_DOUBLE_EQ(d.tick_rate_hz, 100.0);
+}
+
 TEST(ExperimentTest, OracleChannelOnlyForOracleControllers) {
   GraspAndHold* made = nullptr;
   const ControllerRegistry registry = TestRegistry(&made);
