@@ -35,7 +35,7 @@ def load(path):
 
 def section_provenance(page, args):
     page.heading("Provenance")
-    rows = provenance.collect(args.slipsim, args.root, args.seed, args.results)
+    rows = provenance.collect(args.slipsim, args.root, args.seed)
     page.table(["item", "value"], [[k, fmt(v)] for k, v in rows])
     steps = provenance.step_seconds(args.results)
     if steps:

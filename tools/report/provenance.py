@@ -27,7 +27,7 @@ def _cpu_model():
     return platform.processor() or "unknown"
 
 
-def collect(slipsim, root, seed, results):
+def collect(slipsim, root, seed):
     """Returns (label, value) rows."""
     commit = _run(["git", "rev-parse", "--short", "HEAD"], cwd=root)
     dirty = _run(["git", "status", "--porcelain"], cwd=root)
