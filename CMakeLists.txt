@@ -12,9 +12,15 @@ include(cmake/slip_dependencies.cmake)
 add_library(slip_options INTERFACE)
 target_compile_options(slip_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion -ffp-contract=off)
-target_include_directories(slip_options INTERFACE ${CMAKE_SOURCE_DIR})
-target_compile_definitions(slip_options INTERFACE
-  SLIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SLIP_VERSION="${PROJECT_VERSION}")
+target_include_directories(slip_options INTERFACE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+# the source path and version live in one generated header (not on every command line)
+configure_file(cmake/slip_build_info.h.in ${CMAKE_BINARY_DIR}/generated/slip_build_info.h @ONLY)
+
+# a compiler cache, when one is installed, for rebuilds and several checkouts
+find_program(SLIP_CCACHE ccache)
+if(SLIP_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SLIP_CCACHE})
+endif()
 
 enable_testing()
 add_subdirectory(engine)

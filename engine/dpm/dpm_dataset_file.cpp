@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "engine/core/config_error.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

@@ -7,6 +7,7 @@
 #include "engine/core/pivot_model.h"
 #include "engine/sim/rigid_body_groups.h"
 #include "engine/sim/urdf_loader.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/scenario/scene_run.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

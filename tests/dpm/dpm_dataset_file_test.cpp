@@ -10,6 +10,7 @@
 #include "engine/core/config_error.h"
 #include "tests/dpm/dpm_test_data.h"
 #include "tests/support/temp_dir.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/render/null_renderer.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

@@ -8,6 +8,7 @@
 #include "controllers/builtin_controllers.h"
 #include "engine/core/config_error.h"
 #include "tests/support/temp_dir.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

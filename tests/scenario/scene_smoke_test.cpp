@@ -12,6 +12,7 @@
 #include "engine/scenario/scene_run.h"
 #include "engine/scenario/slip_procedure.h"
 #include "tests/controllers/test_dpm_models.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "engine/core/config_error.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

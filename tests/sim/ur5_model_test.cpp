@@ -9,6 +9,7 @@
 #include "engine/sim/arm_servo.h"
 #include "engine/sim/urdf_loader.h"
 #include "engine/sim/world.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

@@ -7,6 +7,7 @@
 #include "engine/core/config_error.h"
 #include "engine/tactile/tactile_settings_loader.h"
 #include "tests/support/temp_dir.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace {

@@ -23,6 +23,7 @@
 #include "tools/asset_gen/primitive_meshes.h"
 #include "tools/asset_gen/stl_writer.h"
 #include "tools/asset_gen/ur5_asset.h"
+#include "slip_build_info.h"
 
 namespace slip::asset_gen {
 namespace {

@@ -16,6 +16,7 @@
 #include "engine/dpm/dpm_predictor.h"
 #include "engine/dpm/dpm_training.h"
 #include "tools/slipsim/dpm_progress_bar.h"
+#include "slip_build_info.h"
 
 namespace slip::cli {
 namespace {

@@ -13,6 +13,7 @@
 #include "engine/core/config_error.h"
 #include "engine/scenario/experiment_scene.h"
 #include "tools/slipsim/experiment_output.h"
+#include "slip_build_info.h"
 
 namespace slip::cli {
 namespace {

@@ -17,6 +17,7 @@
 #include "tools/slipsim/slip_command.h"
 #include "tools/slipsim/train_command.h"
 #include "tools/slipsim/view_command.h"
+#include "slip_build_info.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"slipsim: simulate, learn and control in-hand slip (UR5 + Robotiq 2F-85 with tactile fingertips)"};

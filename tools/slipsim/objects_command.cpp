@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/sim/urdf_loader.h"
+#include "slip_build_info.h"
 
 namespace slip::cli {
 

@@ -18,6 +18,7 @@
 #include "engine/render/glfw_window.h"
 #include "engine/render/viewer/viewer_state.h"
 #include "engine/scenario/experiment_scene.h"
+#include "slip_build_info.h"
 
 namespace slip {
 namespace viewer {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/render/viewer/viewer_state.h"
+#include "slip_build_info.h"
 
 namespace slip::viewer {
 namespace {
