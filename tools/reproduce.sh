@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # The main job behind `tools/run reproduce`: the paper's whole pipeline, then one report.
 #   1. the models: inspect the UR5, list the eight objects
-#   2. grid-search every object's opening (SPEC: smallest of 0..15 units slipping past 90 deg in 7 s)
+#   2. grid-search every object's opening (the paper's rule: the smallest of 0..15 units at which
+#      the object slips past 90 deg within 7 s)
 #   3. collect 200 demonstrations of the training objects (HDF5)
 #   4. train the DPM (LibTorch)
 #   5. analyze it on the test split (MC dropout, Fig. 5-7)
-#   6. evaluate the stopping experiment on all eight objects (DPM, oracle and timed baselines,
-#      lookahead sweep; Fig. 8)
-#   7. the dynamic experiments (keep orientation, centrifugal) and the headless benchmark
-#   8. frame strips of each experiment (headless EGL)
-#   9. the report: out/report/index.html
+#   6. sweep the dpm_stopper's lookahead l = 0..19 on the training objects, then write the
+#      calibration (the openings of step 2 and the chosen l) to out/reproduce/calibration.yaml;
+#      every later step reads it ($SLIPSIM_CALIBRATION)
+#   7. evaluate the stopping experiment on all eight objects (DPM, oracle and timed baselines; Fig. 8)
+#   8. the dynamic experiments (keep orientation, centrifugal) and the headless benchmark
+#   9. frame strips of each experiment (headless EGL)
+#  10. the report: out/report/index.html
 # Results go to out/reproduce/. A step whose inputs (its command line, the slipsim binary and the
 # files it reads) are unchanged since its last successful run is reused: its stamp file holds the
 # inputs' hash. REPRODUCE_FORCE=1 reruns everything.
@@ -27,7 +30,8 @@ demos="${REPRODUCE_DEMOS:-200}"
 trials="${REPRODUCE_TRIALS:-10}"
 jobs="${SLIP_JOBS:-$(nproc)}"
 objects=(train_a train_b object_3 object_4 object_5 object_6 object_7 object_8)
-total=9
+total=10
+calibration="$out/calibration.yaml"
 t_start=$(date +%s)
 
 say() { printf '[reproduce] %s\n' "$*" >&2; }
@@ -104,12 +108,19 @@ analyze() {
   "$slipsim" analyze --model "$out/model.pt" --data "$out/dataset.h5" --out "$out/analysis" --passes 500
 }
 
+# the lookahead is chosen on the training objects only, so the other six stay unseen
+calibrate() {
+  mkdir -p "$out/evaluation"
+  "$slipsim" evaluate --model "$out/model.pt" --objects train_a,train_b --trials 3 --target-deg 90 \
+    --lookahead-sweep --seed "$seed" --jobs "$jobs" --json > "$out/evaluation/lookahead_sweep.json"
+  "$py" "$root/tools/write_calibration.py" --gridsearch "$out/gridsearch" \
+    --sweep "$out/evaluation/lookahead_sweep.json" --seed "$seed" --root "$root" --out "$calibration" > /dev/null
+}
+
 evaluate() {
   mkdir -p "$out/evaluation"
   "$slipsim" evaluate --model "$out/model.pt" --objects all --trials "$trials" --target-deg 90 \
     --baselines --seed "$seed" --jobs "$jobs" --json > "$out/evaluation/stopping.json"
-  "$slipsim" evaluate --model "$out/model.pt" --objects train_b,object_3 --trials 3 --target-deg 90 \
-    --lookahead-sweep --seed "$seed" --jobs "$jobs" --json > "$out/evaluation/lookahead_sweep.json"
 }
 
 dynamic() {
@@ -143,10 +154,14 @@ step 2 "grid search of the opening, 8 objects" gridsearch "$root/assets/objects"
 step 3 "collect $demos demonstrations (seed $seed)" collect "$root/assets $out/gridsearch" -- collect
 step 4 "train the DPM" train "$out/dataset.h5" -- train
 step 5 "analyze the DPM on the test split (500 MC passes)" analyze "$out/model.pt $out/dataset.h5" -- analyze
-step 6 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines, lookahead sweep" evaluate \
-  "$out/model.pt $root/assets/objects" -- evaluate
-step 7 "dynamic experiments and the headless benchmark" dynamic "$out/model.pt $root/scenes" -- dynamic
-step 8 "frame strips of the experiments (headless EGL)" strips "$out/model.pt $root/scenes $root/assets" -- strips
-say "9/$total report"
+step 6 "lookahead sweep on the training objects, the calibration file" calibrate \
+  "$out/model.pt $out/gridsearch $root/assets/objects $root/tools/write_calibration.py" -- calibrate
+export SLIPSIM_CALIBRATION="$calibration"
+step 7 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines" evaluate \
+  "$out/model.pt $calibration $root/assets/objects" -- evaluate
+step 8 "dynamic experiments and the headless benchmark" dynamic "$out/model.pt $calibration $root/scenes" -- dynamic
+step 9 "frame strips of the experiments (headless EGL)" strips \
+  "$out/model.pt $calibration $root/scenes $root/assets" -- strips
+say "10/$total report"
 make_report
 say "done in $(( $(date +%s) - t_start )) s: $report/index.html"

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/core/config_error.h"
+#include "engine/scenario/calibration.h"
 #include "engine/tactile/tactile_settings_loader.h"
 
 namespace slip {
@@ -21,12 +22,7 @@ std::string Text(double v) {
 }  // namespace
 
 std::optional<int> BundledOpeningUnits(const std::string& object_id) {
-  static const std::map<std::string, int> kOpenings = {{"train_a", 5},  {"train_b", 9},  {"object_3", 8},
-                                                       {"object_4", 11}, {"object_5", 8},  {"object_6", 12},
-                                                       {"object_7", 7},  {"object_8", 9}};
-  const auto it = kOpenings.find(object_id);
-  if (it == kOpenings.end()) return std::nullopt;
-  return it->second;
+  return ActiveCalibration().OpeningUnits(object_id);
 }
 
 ExperimentConfig ExperimentConfigFromScene(const SceneConfig& scene) {
@@ -63,6 +59,8 @@ ExperimentConfig ExperimentConfigFromScene(const SceneConfig& scene) {
   const std::string id = e.bundled ? std::filesystem::path(e.object_urdf).stem().string() : std::string();
   const std::optional<int> opening = e.open_units ? e.open_units : BundledOpeningUnits(id);
   if (opening) c.params.Offer("open_units", std::to_string(*opening));
+  // the dpm_stopper's lookahead as calibrated for this simulator (its own default is the paper's l = 19)
+  if (c.controller == "dpm_stopper") c.params.Offer("lookahead", std::to_string(ActiveCalibration().lookahead));
   c.target = e.target;
   for (const SceneEvent& ev : scene.events) c.events.push_back({ev.time, ev.target, ev.params});
   return c;

@@ -10,13 +10,15 @@
 
 namespace slip {
 
-/// The grid-searched opening [units] of a bundled object (README "measured figures", seed 1;
-/// `slipsim gridsearch --object NAME` recomputes it), nullopt for other names.
+/// The grid-searched opening [units] of a bundled object from the active calibration file
+/// (engine/scenario/calibration.h; `slipsim gridsearch --object NAME` recomputes it), nullopt for
+/// other names. Throws ConfigError when that file is missing or malformed.
 std::optional<int> BundledOpeningUnits(const std::string& object_id);
 
 /// The rig, robot, controller and events of a scene with an `experiment:` block (throws
 /// ConfigError when it has none). The scene's target, opening and slope are offered to the
-/// controller as target_deg, open_units and slope_deg (its own params override them).
+/// controller as target_deg, open_units and slope_deg (its own params override them); a
+/// dpm_stopper is also offered the calibrated `lookahead`.
 ExperimentConfig ExperimentConfigFromScene(const SceneConfig& scene);
 
 }  // namespace slip

@@ -8,6 +8,7 @@
 #include "engine/config/yaml_document.h"
 #include "engine/config/yaml_reader.h"
 #include "engine/core/config_error.h"
+#include "engine/scenario/calibration.h"
 #include "engine/scenario/scene_config.h"
 #include "engine/sim/slip_rig.h"
 
@@ -312,9 +313,13 @@ SceneConfig LoadScene(const std::string& file, const std::vector<std::string>& o
     if (s.arm || s.gripper || !s.objects.empty())
       r.Fail(n, "slip", "a slip scene brings its own arm, gripper and object", "drop arm, gripper and objects");
     SlipSceneConfig slip;
-    slip.object_urdf = ResolveSceneObject(r, r.Required(n, "slip", "object"), file);
+    bool bundled = false;
+    slip.object_urdf = ResolveSceneObject(r, r.Required(n, "slip", "object"), file, &bundled);
     if (n["open_units"]) slip.opening_units = r.Integer(n["open_units"], "open_units", 0, 255);
     if (n["grip_force_n"]) slip.grip_force = r.Number(n["grip_force_n"], "grip_force_n", Range{0.0, 235.0});
+    // neither: a bundled object opens by its calibrated (grid-searched) opening
+    if (!slip.opening_units && !slip.grip_force && bundled)
+      slip.opening_units = ActiveCalibration().OpeningUnits(std::filesystem::path(slip.object_urdf).stem().string());
     if (slip.opening_units.has_value() == slip.grip_force.has_value())
       r.Fail(n, "slip", "give exactly one of open_units and grip_force_n", "the grasp is either opened or held");
     slip.slope = r.Number(n, "slope_deg", slip.slope / kDegToRad, 0.0, 90.0) * kDegToRad;

@@ -1,8 +1,8 @@
 format: slipsim-scene-1
 name: dynamic_centrifugal
 description: >
-  Dynamic experiment (b) of the paper (Fig. 4, bottom): Training B is grasped and opened 9 units with no
-  wrist slope; the base joint swings (speed ramped at 180 deg/s^2 up to the UR5's 180 deg/s, the other
+  Dynamic experiment (b) of the paper (Fig. 4, bottom): Training B is grasped and opened by its grid-searched opening (assets/calibration)
+  with no wrist slope; the base joint swings (speed ramped at 180 deg/s^2 up to the UR5's 180 deg/s, the other
   joints still), its centripetal acceleration pushes the object out in front of the fingertips and
   gravity joins in; the gripper closes when the DPM's v[12] reaches 90 deg and the arm brakes. The tool
   never rotates about the grasp axis (max_tool_rotation_deg ~ 0). Try
@@ -17,7 +17,6 @@ experiment:
   control_rate_hz: 100
   target_deg: 90
   grasp:
-    open_units: 9
     slope_deg: 0
   latency:
     tactile_frame_period_ms: 10

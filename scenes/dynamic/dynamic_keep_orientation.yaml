@@ -1,7 +1,7 @@
 format: slipsim-scene-1
 name: dynamic_keep_orientation
 description: >
-  Dynamic experiment (a) of the paper (Fig. 4, top): Training B is grasped, opened 9 units (grid search)
+  Dynamic experiment (a) of the paper (Fig. 4, top): Training B is grasped, opened by its grid-searched opening (assets/calibration)
   and given the 10 deg slope; it slips until the DPM-estimated world tilt reaches 30 deg, is caught
   there, then the wrist turns back by 92 deg at a nominal 20 deg/s (slower when the object lags, faster
   when it runs ahead) while the grip (the position register, -1..+4 units around the opening) is loosened
@@ -18,7 +18,6 @@ experiment:
   control_rate_hz: 100
   target_deg: 30
   grasp:
-    open_units: 9
     slope_deg: 10
   latency:
     tactile_frame_period_ms: 10

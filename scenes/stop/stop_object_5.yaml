@@ -1,9 +1,9 @@
 format: slipsim-scene-1
 name: stop_object_5
 description: >
-  The paper's stopping experiment with object 5 (124 g, rigid; never trained on): full grasp, open 8 units (grid search),
+  The paper's stopping experiment with object 5 (124 g, rigid; never trained on): full grasp, open by its grid-searched opening (assets/calibration),
   validate by 5 DPM predictions below 90 deg, 10 deg slope, close the gripper when the DPM's
-  v[2] reaches 90 deg. Train a model first (tools/run reproduce) or set
+  v[l] reaches 90 deg, l the calibrated lookahead. Train a model first (tools/run reproduce) or set
   controller.params.model=FILE; try --controller oracle_stopper or timed_stopper for the baselines.
 seed: 1
 world:
@@ -15,7 +15,6 @@ experiment:
   control_rate_hz: 100
   target_deg: 90
   grasp:
-    open_units: 8
     slope_deg: 10
   latency:
     tactile_frame_period_ms: 10
@@ -27,6 +26,4 @@ controller:
   name: dpm_stopper
   params:
     model: out/reproduce/model.pt
-    lookahead: 2      # chosen by `slipsim evaluate --lookahead-sweep --objects train_a,train_b`: this
-                      # simulator's loop latency (~40 ms) is far below the paper's robot (l = 19 there)
 metrics: [final_angle_deg, offset_deg, max_angle_deg, stop_time_s, step_latency_p99_us, wall_time_s]

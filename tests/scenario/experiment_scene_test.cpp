@@ -7,6 +7,7 @@
 
 #include "controllers/builtin_controllers.h"
 #include "engine/core/config_error.h"
+#include "engine/scenario/calibration.h"
 #include "tests/support/temp_dir.h"
 #include "slip_build_info.h"
 
@@ -51,8 +52,9 @@ TEST_F(ExperimentSceneTest, BundledStopSceneSetsRigLatencyAndOffersTheTask) {
   EXPECT_DOUBLE_EQ(c.robot.rig.gripper.latency, 0.008);
   EXPECT_DOUBLE_EQ(c.robot.rig.gripper.max_speed, 0.150);
   EXPECT_NEAR(c.target, M_PI / 2, 1e-12);
-  EXPECT_EQ(c.params.values().at("open_units"), "11");
-  EXPECT_EQ(c.params.values().at("lookahead"), "2");
+  // the scene states neither: both come from the calibration file
+  EXPECT_EQ(c.params.values().at("open_units"), std::to_string(*ActiveCalibration().OpeningUnits("object_4")));
+  EXPECT_EQ(c.params.values().at("lookahead"), std::to_string(ActiveCalibration().lookahead));
   EXPECT_EQ(c.params.values().at("target_deg"), "90");
 }
 
@@ -62,8 +64,7 @@ TEST_F(ExperimentSceneTest, BundledObjectsGetTheirGridSearchedOpening) {
                                "/assets/objects/object_6/object_6.urdf\n  grasp: {open_units: 4}\n"
                                "controller: {name: timed_stopper}\n");
   EXPECT_EQ(ExperimentConfigFromScene(LoadScene(file)).params.values().at("open_units"), "4");
-  EXPECT_EQ(BundledOpeningUnits("object_6"), 12);
-  EXPECT_EQ(BundledOpeningUnits("train_a"), 5);
+  EXPECT_EQ(BundledOpeningUnits("object_6"), ActiveCalibration().OpeningUnits("object_6"));
   EXPECT_FALSE(BundledOpeningUnits("mine"));
 }
 

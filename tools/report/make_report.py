@@ -10,6 +10,8 @@ import json
 import os
 import sys
 
+import yaml
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import html_page  # noqa: E402
@@ -48,7 +50,7 @@ def section_models(page, results):
     page.heading("Robot and objects")
     ur5 = load(os.path.join(results, "ur5_inspect.json"))
     page.paragraph(f"UR5: {ur5['dof']} joints simulated as a {ur5['simulated_as']}, moving mass "
-                   f"{ur5['moving_mass_kg']:.3f} kg (the SPEC's link masses), total {ur5['total_mass_kg']:.3f} kg.")
+                   f"{ur5['moving_mass_kg']:.3f} kg (the UR5 link masses of assets/README.md), total {ur5['total_mass_kg']:.3f} kg.")
     objects = {o["id"]: o for o in load(os.path.join(results, "objects.json"))}
     rows = []
     times = []
@@ -67,9 +69,40 @@ def section_models(page, results):
                 "opening [units]", "t 90 deg [s]", "t 180 deg [s]"], rows)
     if times:
         mean = sum(times) / len(times)
-        page.paragraph(f"Grid search (SPEC: the smallest opening of 0..15 units at which the object slips past "
+        page.paragraph(f"Grid search (the paper's rule: the smallest opening of 0..15 units at which the object slips past "
                        f"90 deg within 7 s). Training objects' mean time to 180 deg: <b>{mean:.2f} s</b> "
                        f"(paper: about {PAPER['rotation_time_s']:.0f} s).")
+
+
+def section_calibration(page, results, root):
+    """The calibration this run wrote (openings and the chosen lookahead) against the shipped one."""
+    page.heading("Calibration (openings and lookahead as data)")
+    path = os.path.join(results, "calibration.yaml")
+    shipped_path = os.path.join(root, "assets", "calibration", "calibration.yaml")
+    if not os.path.exists(path):
+        page.paragraph("(calibration.yaml missing)", "fail")
+        return
+    with open(path) as f:
+        ours = yaml.safe_load(f)
+    with open(shipped_path) as f:
+        shipped = yaml.safe_load(f)
+    rows, differ = [], []
+    for oid, o in ours["openings"]["objects"].items():
+        s = shipped["openings"]["objects"].get(oid, {}).get("open_units")
+        rows.append([oid, o["open_units"], fmt(s)])
+        if s != o["open_units"]:
+            differ.append(oid)
+    rows.append(["dpm_stopper lookahead l", ours["lookahead"]["dpm_stopper"], shipped["lookahead"]["dpm_stopper"]])
+    if ours["lookahead"]["dpm_stopper"] != shipped["lookahead"]["dpm_stopper"]:
+        differ.append("lookahead")
+    page.table(["value", "this run (out/reproduce/calibration.yaml)", "shipped (assets/calibration/calibration.yaml)"],
+               rows)
+    chosen = ours["lookahead"]
+    page.paragraph(f"The lookahead was chosen on {', '.join(chosen['chosen_on'])} ({chosen['trials']} trials per l): "
+                   f"the l with the smallest mean |offset|. Steps after the sweep read this run's file. "
+                   + ("It equals the shipped calibration." if not differ else
+                      f"It differs from the shipped calibration in {', '.join(differ)}: copy it to "
+                      f"assets/calibration/calibration.yaml to ship it."), None if not differ else "fail")
 
 
 def main():
@@ -86,6 +119,7 @@ def main():
                    "under Provenance; the paper's values stand beside ours.", "note")
     section_provenance(page, args)
     section_models(page, args.results)
+    section_calibration(page, args.results, args.root)
     sections_dpm.add(page, args.results)
     sections_experiments.add(page, args.results)
     path = page.write()

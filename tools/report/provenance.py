@@ -49,7 +49,8 @@ def step_seconds(results):
     rows = []
     if not os.path.isdir(stamps):
         return rows
-    for name in ["models", "gridsearch", "collect", "train", "analyze", "evaluate", "dynamic", "strips"]:
+    for name in ["models", "gridsearch", "collect", "train", "analyze", "calibrate", "evaluate", "dynamic",
+                 "strips"]:
         path = os.path.join(stamps, name + ".seconds")
         if os.path.exists(path):
             with open(path) as f:

@@ -17,6 +17,7 @@
 
 #include "controllers/builtin_controllers.h"
 #include "engine/core/config_error.h"
+#include "engine/scenario/calibration.h"
 #include "engine/scenario/experiment_scene.h"
 #include "engine/scenario/slip_procedure.h"
 #include "tools/slipsim/experiment_output.h"
@@ -37,7 +38,7 @@ struct Options {
   double target_deg = 90.0;
   std::string controller = "dpm_stopper";
   std::vector<std::string> params;
-  int lookahead = 2;  // the dpm_stopper's l: chosen by the sweep on the training objects
+  int lookahead = -1;  // the dpm_stopper's l; -1 = the calibration file's (chosen by the sweep on the training objects)
   bool baselines = false;
   bool lookahead_sweep = false;
   int threads = 0;
@@ -53,7 +54,7 @@ struct EvalObject {
   std::string urdf;
   bool bundled = false;
   int opening = -1;            // [units]
-  std::string opening_source;  // "table" or "gridsearch"
+  std::string opening_source;  // "calibration" (the calibration file) or "gridsearch"
   double close_after = -1.0;   // [s] the timed stopper's calibrated time
   double calibration_time_to_target = -1.0;  // [s] free slip, from the slope
 };
@@ -175,12 +176,12 @@ std::vector<EvalObject> SelectObjects(const std::string& spec) {
   return out;
 }
 
-// the opening: the measured table for bundled objects, the paper's grid search for a user's URDF
+// the opening: the calibration file's for bundled objects, the paper's grid search for a user's URDF
 void FindOpening(EvalObject& o) {
-  const std::optional<int> table = o.bundled ? BundledOpeningUnits(o.name) : std::nullopt;
-  if (table) {
-    o.opening = *table;
-    o.opening_source = "table";
+  const std::optional<int> calibrated = o.bundled ? BundledOpeningUnits(o.name) : std::nullopt;
+  if (calibrated) {
+    o.opening = *calibrated;
+    o.opening_source = "calibration";
     return;
   }
   SlipRigConfig rig;
@@ -271,7 +272,8 @@ std::vector<EvalController> Controllers(const Options& opt) {
     main.params.emplace_back("model", opt.model);
     const bool given = std::any_of(opt.params.begin(), opt.params.end(),
                                    [](const std::string& p) { return p.rfind("lookahead=", 0) == 0; });
-    if (!given && !opt.lookahead_sweep) main.params.emplace_back("lookahead", std::to_string(opt.lookahead));
+    const int lookahead = opt.lookahead >= 0 ? opt.lookahead : ActiveCalibration().lookahead;
+    if (!given && !opt.lookahead_sweep) main.params.emplace_back("lookahead", std::to_string(lookahead));
   }
   if (opt.lookahead_sweep) {
     if (opt.controller != "dpm_stopper") throw ConfigError("--lookahead-sweep: only for --controller dpm_stopper");
@@ -400,6 +402,7 @@ void Evaluate(const Options& opt) {
     nlohmann::json j{{"target_deg", opt.target_deg}, {"trials", opt.trials}, {"seed", opt.seed},
                      {"tilt_jitter_deg", opt.tilt_jitter_deg}, {"threads", threads}, {"wall_time_s", wall},
                      {"model", opt.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt.model)},
+                     {"calibration", CalibrationFile()},
                      {"objects", j_objects}, {"summary", summary}};
     std::cout << j.dump(2) << "\n";
     return;
@@ -440,9 +443,9 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--controller", o->controller, "Controller to evaluate (a registry name)")->capture_default_str();
   cmd->add_option("--param", o->params, "A parameter of that controller, key=value (repeatable)");
   cmd->add_option("--lookahead", o->lookahead,
-                  "The dpm_stopper's l (0..19; chosen by --lookahead-sweep on train_a,train_b: 2)")
-      ->check(CLI::Range(0, 19))
-      ->capture_default_str();
+                  "The dpm_stopper's l (0..19; default: the calibration file's, chosen by --lookahead-sweep on "
+                  "the training objects)")
+      ->check(CLI::Range(0, 19));
   cmd->add_flag("--baselines", o->baselines, "Also run the oracle (upper bound) and timed (open-loop) baselines");
   cmd->add_flag("--lookahead-sweep", o->lookahead_sweep, "The dpm_stopper at every lookahead l = 0..19");
   cmd->add_option("-j,--jobs,--threads", o->threads, "Worker threads (default: all cores); results do not depend on it");

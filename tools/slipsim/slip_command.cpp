@@ -10,6 +10,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/scenario/slip_procedure.h"
+#include "engine/scenario/slip_trajectory_hash.h"
 
 namespace slip::cli {
 namespace {
@@ -65,6 +66,7 @@ void PrintSlipResult(const SlipResult& r, const SlipRigConfig& rig, const SlipPr
                      {"max_angle_deg", r.max_angle * kRadToDeg},
                      {"pad_normal_force_n", {r.force_at_slope[0], r.force_at_slope[1]}},
                      {"model", PivotJson(r.pivot, n_mean)},
+                     {"trajectory_hash", fmt::format("{:016x}", SlipTrajectoryHash(r))},
                      {"trajectory_t_s_angle_deg", traj}};
     std::cout << j.dump(1) << "\n";
     return;
@@ -84,6 +86,7 @@ void PrintSlipResult(const SlipResult& r, const SlipRigConfig& rig, const SlipPr
              q.TorsionalLimit(n_mean), n_mean, q.mass * 9.81 * q.com_distance, q.torsional_viscous);
   for (size_t i = 0; i < r.samples.size(); i += 50)
     fmt::print("  t {:6.2f} s  angle {:8.2f} deg\n", r.samples[i].time, r.samples[i].angle * kRadToDeg);
+  fmt::print("trajectory hash {:016x}\n", SlipTrajectoryHash(r));
 }
 
 void AddSlipCommand(CLI::App& app) {

@@ -95,6 +95,12 @@ expect_bad evaluate_unknown_object "no_such_object: no such object or file" eval
 expect_bad evaluate_unknown_controller "unknown controller 'no_such'" evaluate --controller no_such --objects train_b
 expect_bad evaluate_zero_trials "--trials: at least 1" evaluate --controller oracle_stopper --trials 0
 expect_bad evaluate_sweep_not_dpm "--lookahead-sweep: only for" evaluate --controller timed_stopper --lookahead-sweep
+# the calibration file (openings, lookahead): a missing or malformed one is one line naming it, exit 2
+printf 'format: slipsim-calibration-1\nopenings: {}\n' >"$tmp/bad_calibration.yaml"
+SLIPSIM_CALIBRATION="$tmp/none.yaml" expect_bad calibration_missing "$tmp/none.yaml: calibration file not found" \
+  run "$stop"
+SLIPSIM_CALIBRATION="$tmp/bad_calibration.yaml" expect_bad calibration_malformed \
+  "$tmp/bad_calibration.yaml:2: key 'provenance': missing in 'openings'" run "$root/scenes/slip/slip_train_a.yaml"
 "$slipsim" evaluate --help >"$tmp/help" 2>&1
 check "evaluate --help" test $? -eq 0
 
