@@ -1,5 +1,5 @@
 #pragma once
-// The paper's grasp procedure as a reusable state machine for controllers (SPEC.md section 1):
+// The paper's grasp procedure as a reusable state machine for controllers (README "The paper's numbers"):
 // full grasp (255/255/255), wait for the person to let go, open n units from where the fingers
 // stopped (gPO), validate, give the initial slope with the wrist, then hand over to the
 // controller's own logic (a stopper, a keep-orientation loop, ...). Observation-only: gripper

@@ -1,5 +1,5 @@
 #pragma once
-// A controller is a fixed-rate function of observations with explicit internal state (DESIGN.md).
+// A controller is a fixed-rate function of observations with explicit internal state (engine/README.md, "Conventions").
 
 #include <array>
 #include <cmath>

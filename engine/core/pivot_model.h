@@ -2,7 +2,7 @@
 // Analytic model of an object pivoting in a two-finger pinch grasp under gravity, for validating
 // the Bullet simulation: a rigid body turning about the grasp axis against Coulomb (+ viscous)
 // torsional friction at the pads, and the torsional friction limits of common pressure patches.
-// See SPEC.md section 3 "Analytic pivot model". Std only, no Bullet.
+// The equations: engine/README.md "Physics notes". Std only, no Bullet.
 
 #include <vector>
 

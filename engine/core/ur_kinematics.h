@@ -1,5 +1,5 @@
 #pragma once
-// UR5 forward and closed-form inverse kinematics on the standard DH model (SPEC.md section 2).
+// UR5 forward and closed-form inverse kinematics on the standard DH model (parameters below and in assets/README.md).
 // The inverse follows the geometric derivation of Hawkins 2013, "Analytic Inverse Kinematics for the
 // Universal Robots UR-5/UR-10 Arms": up to 8 solutions.
 
@@ -22,7 +22,7 @@ struct DhParameters {
   std::array<double, 6> alpha;  // twists about x_i [rad]
 };
 
-/// The UR5 (CB3) DH parameters of SPEC.md section 2: d = (0.089159, 0, 0, 0.10915, 0.09465, 0.0823) m,
+/// The UR5 (CB3) DH parameters: d = (0.089159, 0, 0, 0.10915, 0.09465, 0.0823) m,
 /// a = (0, -0.425, -0.39225, 0, 0, 0) m, alpha = (pi/2, 0, 0, pi/2, -pi/2, 0) rad.
 DhParameters Ur5DhParameters();
 

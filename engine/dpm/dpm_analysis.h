@@ -1,5 +1,5 @@
 #pragma once
-// The paper's analysis of the DPM on the test split (SPEC.md section 1, Results), with MC dropout:
+// The paper's analysis of the DPM on the test split (README "The paper's numbers", Results), with MC dropout:
 //  - Fig. 5: step-19 errors of every MC pass for test windows whose step-19 angle is 90 deg;
 //  - Fig. 6: sigma of the MC belief (step 19) per target angle 20, 40, ..., 160 deg;
 //  - Fig. 7: the error distribution per target angle over all 20 predicted steps;
@@ -63,7 +63,7 @@ DpmErrorStats DpmErrorStatistics(std::vector<double> errors);
 DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmDataset& dataset, const std::vector<DpmSample>& test,
                        const DpmAnalysisConfig& config, const std::function<void(int, int)>& progress = {});
 
-/// The paper's MC sigma at step 19 per target angle [deg] (SPEC.md section 1), or -1 where none.
+/// The paper's MC sigma at step 19 per target angle [deg] (README "The paper's numbers"), or -1 where none.
 double PaperSigmaDeg(double target_deg);
 
 }  // namespace slip

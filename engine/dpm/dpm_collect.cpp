@@ -14,8 +14,8 @@
 namespace slip {
 namespace {
 
-constexpr int kGridMaxUnits = 15;       // SPEC: 0..15 units
-constexpr double kGridSeconds = 7.0;    // SPEC: slips past 90 deg within 7 s
+constexpr int kGridMaxUnits = 15;       // the paper's grid search: 0..15 units
+constexpr double kGridSeconds = 7.0;    // and slips past 90 deg within 7 s
 
 uint64_t SplitMix(uint64_t z) {
   z += 0x9e3779b97f4a7c15ULL;

@@ -1,5 +1,5 @@
 #pragma once
-// Collecting demonstrations on the slip rig (SPEC.md section 1, Data): each one grasps, opens by the
+// Collecting demonstrations on the slip rig (README "The paper's numbers", Data): each one grasps, opens by the
 // object's grid-searched amount, gives the 10 deg initial slope and records at 100 Hz until the object
 // has turned more than 180 deg. Seeded per-demo variation; parallel over demos, the result independent
 // of the number of threads.

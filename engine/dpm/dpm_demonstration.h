@@ -1,5 +1,5 @@
 #pragma once
-// One recorded demonstration of a 180 deg slip, as the dataset file stores it (SPEC.md section 1, Data).
+// One recorded demonstration of a 180 deg slip, as the dataset file stores it (README "The paper's numbers", Data).
 
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Training examples from demonstrations (SPEC.md section 1, Data): windows of the past kDpmWindow frames
+// Training examples from demonstrations (README "The paper's numbers", Data): windows of the past kDpmWindow frames
 // -> the label angles of the next kDpmHorizon frames, never crossing a demonstration; balancing by 1 deg
 // bins; a 70/20/10 split by demonstration; normalization statistics from the training split only.
 

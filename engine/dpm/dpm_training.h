@@ -1,5 +1,5 @@
 #pragma once
-// Training the DPM (SPEC.md section 1, Model): Adam (lr 1e-3), mean squared error on normalized label
+// Training the DPM (README "The paper's numbers", Model): Adam (lr 1e-3), mean squared error on normalized label
 // angles, early stopping on the validation loss (the best epoch's weights are kept).
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's procedure as reusable steps on a SlipRig (SPEC.md section 1, "Grasp procedure"):
+// The paper's procedure as reusable steps on a SlipRig (README "The paper's numbers", the grasp procedure):
 // full grasp with full force, open by n units, validate, give the initial slope by turning the
 // wrist, then let the object slip freely. And the grid search for the opening.
 
@@ -74,7 +74,7 @@ struct GridSearchResult {
 };
 
 /// Opens one unit at a time after a full grasp; the smallest opening at which the object slips
-/// more than 90 deg within `seconds` (SPEC: 0..15 units, 7 s).
+/// more than 90 deg within `seconds` (the paper's grid search: 0..15 units, 7 s).
 GridSearchResult GridSearchOpening(const SlipRigConfig& rig, int max_units = 15, double seconds = 7.0,
                                    const std::function<void(int)>& progress = {});
 

@@ -1,6 +1,6 @@
 #pragma once
 // The simulated robot behind the control loop: the slip rig seen through a UR control box and a
-// 2F-85, i.e. what RTDE, the gripper registers and the tactile stream give (DESIGN.md principle 2).
+// 2F-85, i.e. what RTDE, the gripper registers and the tactile stream give (engine/README.md, "Conventions": one loop for sim and real).
 //
 // Latency in the loop (defaults documented in scenes/README.md):
 // - tactile frames arrive at the sensor's frame rate (100 Hz) and the controller sees the latest one;

@@ -66,7 +66,7 @@ struct SlipRigTruth {
   double slip_distance = 0.0;              // grasp point moved along the pads [m]
 };
 
-/// What a hand check of the pivot needs (SPEC.md section 3).
+/// What a hand check of the pivot needs (the pivot model of engine/README.md "Physics notes").
 struct PivotQuantities {
   double mass = 0.0;                       // [kg]
   double com_distance = 0.0;               // COM from the grasp axis [m]

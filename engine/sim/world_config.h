@@ -1,6 +1,6 @@
 #pragma once
 // Settings of the physics world. Defaults follow the pybullet-style grasping set-up of
-// SPEC.md section 3: 1 ms step, many PGS iterations, millimetre margins, tiny slop.
+// engine/README.md "Physics notes": 1 ms step, many PGS iterations, millimetre margins, tiny slop.
 
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-// The slip rig against the analytic pivot model (SPEC.md section 3), and its sensors.
+// The slip rig against the analytic pivot model (engine/README.md "Physics notes"), and its sensors.
 
 #include "engine/sim/slip_rig.h"
 

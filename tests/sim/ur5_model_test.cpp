@@ -40,7 +40,7 @@ TEST(Ur5ModelTest, JointsAreRevoluteInRtdeOrderWithTheSpecMasses) {
     EXPECT_NEAR(m->joints[movable[k]].velocity_limit, M_PI, 1e-9);
     EXPECT_DOUBLE_EQ(m->joints[movable[k]].effort_limit, k < 3 ? 150.0 : 28.0);
   }
-  // SPEC.md section 2: 3.7 + 8.393 + 2.275 + 1.219 + 1.219 + 0.1879 kg on the moving links
+  // the UR5 link masses (assets/README.md): 3.7 + 8.393 + 2.275 + 1.219 + 1.219 + 0.1879 kg on the moving links
   EXPECT_NEAR(m->MovingMass(), 16.9939, 1e-9);
   EXPECT_NEAR(m->TotalMass(), 20.9939, 1e-9);
 }

@@ -1,5 +1,5 @@
 // Tests of tools/asset_gen: the committed assets are exactly what the generator makes, and the
-// generated geometry, frames and numbers are what SPEC.md asks for.
+// generated geometry, frames and numbers are those assets/README.md states.
 
 #include <gtest/gtest.h>
 

@@ -28,7 +28,7 @@ constexpr double kNominalForce = 10.0;  // [N]
 
 struct ObjectSpec {
   std::string id;
-  int paper_object = 0;         // SPEC.md Table I
+  int paper_object = 0;         // the paper's Table I (README "The paper's numbers")
   double mass = 0.0;            // [kg]
   double surface_radius = 0.0;  // [m]
   bool deformable = false;

@@ -1,5 +1,5 @@
 #pragma once
-// assets/objects/<id>: the eight graspable objects of SPEC.md Table I as lathe solids, each with
+// assets/objects/<id>: the eight graspable objects of the paper's Table I as lathe solids, each with
 // its COM at the link origin, a `grasp` frame and a contact sidecar.
 
 #include <string>

@@ -23,7 +23,7 @@ struct SidecarMaterial {
 struct SidecarObject {
   std::string id;
   std::string description;
-  int paper_object = 0;  // 1..8, SPEC.md Table I
+  int paper_object = 0;  // 1..8, the paper's Table I
   double mass_kg = 0.0;
   double surface_radius_mm = 0.0;
   bool deformable = false;

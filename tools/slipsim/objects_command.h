@@ -1,5 +1,5 @@
 #pragma once
-// `slipsim objects [--json]`: the bundled objects (SPEC Table I) and where their URDFs are.
+// `slipsim objects [--json]`: the bundled objects (the paper's Table I) and where their URDFs are.
 
 #include <CLI/CLI.hpp>
 #include <string>
