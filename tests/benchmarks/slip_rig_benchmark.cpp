@@ -3,6 +3,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
+
+#include "engine/scenario/calibration.h"
 #include "engine/scenario/slip_procedure.h"
 
 namespace slip {
@@ -10,9 +13,10 @@ namespace {
 
 void BM_SlipRigStep(benchmark::State& state) {
   SlipRigConfig config;
-  // the objects' grid-searched openings (README): a free slip, not a drop
-  const bool train_b = state.range(0) == 0;
-  config.object_urdf = ResolveObjectUrdf(train_b ? "train_b" : "train_a");
+  // the object at its calibrated (grid-searched) opening: a free slip, not a drop
+  const std::string id = state.range(0) == 0 ? "train_b" : "train_a";
+  const int opening = *ActiveCalibration().OpeningUnits(id);
+  config.object_urdf = ResolveObjectUrdf(id);
   config.world.solver_iterations = static_cast<int>(state.range(1));
   SlipRig rig(config);
   // the paper's procedure up to the free slip: full grasp, open, slope
@@ -21,7 +25,7 @@ void BM_SlipRigStep(benchmark::State& state) {
   for (int i = 0; i < 300; ++i) rig.Step();
   rig.HoldObject(false);
   for (int i = 0; i < 300; ++i) rig.Step();
-  rig.CommandGripper(static_cast<uint8_t>(rig.gripper_status().g_po - (train_b ? 9 : 5)), 0, 255);
+  rig.CommandGripper(static_cast<uint8_t>(rig.gripper_status().g_po - opening), 0, 255);
   for (int i = 0; i < 300; ++i) rig.Step();
   rig.CommandToolRotation(10.0 * M_PI / 180.0);
   for (auto _ : state) benchmark::DoNotOptimize(rig.Step());

@@ -8,7 +8,8 @@
 //   build/release/tools/slipsim/slipsim run scenes/basics/basics_arm_hold.yaml
 //   build/release/tools/slipsim/slipsim run scenes/slip/slip_train_b.yaml --duration-s 3
 // (or read the value a failing test prints), write it into the constant below, and say in the
-// commit message why the trajectory changed.
+// commit message why the trajectory changed. Pinned with the Release preset, g++ 12.2 on x86-64,
+// Debian 12's Bullet 3.24 (double).
 
 #include <gtest/gtest.h>
 
@@ -26,9 +27,9 @@ namespace slip {
 namespace {
 
 // scenes/basics/basics_arm_hold.yaml, its whole 2 s (re-pin: see the top of this file)
-constexpr std::uint64_t kArmHoldHash = 0x0ull;
+constexpr std::uint64_t kArmHoldHash = 0x4c48bf6c0dc64c8full;
 // scenes/slip/slip_train_b.yaml with 3 s of free slip after the slope (re-pin: see the top of this file)
-constexpr std::uint64_t kSlipTrainBHash = 0x0ull;
+constexpr std::uint64_t kSlipTrainBHash = 0x525aa6eb1d422e53ull;
 
 std::string Hex(std::uint64_t v) {
   std::ostringstream out;

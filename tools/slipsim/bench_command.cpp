@@ -63,6 +63,8 @@ nlohmann::json RunCase(const BenchCase& b, const BenchOptions& o) {
   j["experiment"] = b.name;
   j["scene"] = b.scene;
   j["seed"] = c.robot.rig.seed;
+  j["controller"] = c.controller;
+  j["params"] = c.params.values();  // what the controller ran with (the calibrated opening and lookahead included)
   j["simulated_s"] = m.duration;
   j["wall_s"] = m.wall_seconds;
   j["real_time_factor"] = m.wall_seconds > 0.0 ? m.duration / m.wall_seconds : 0.0;
