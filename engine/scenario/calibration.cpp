@@ -83,7 +83,7 @@ Calibration LoadCalibration(const std::string& file) {
     if (!id.IsScalar()) r.Fail(id, "chosen_on", "expected an object id", "e.g. [train_a, train_b]");
     c.lookahead_objects.push_back(id.Scalar());
   }
-  c.lookahead_trials = r.Integer(r.Required(lookahead, "lookahead", "trials"), "trials", 1, 1000000);
+  if (const YAML::Node trials = lookahead["trials"]) c.lookahead_trials = r.Integer(trials, "trials", 1, 1000000);
   c.lookahead_provenance = ReadProvenance(r, lookahead, "lookahead");
   return c;
 }

@@ -34,7 +34,7 @@ struct Calibration {
   CalibrationProvenance openings_provenance;
   int lookahead = 0;                                  ///< the dpm_stopper's l [prediction steps of 10 ms], 0..19
   std::vector<std::string> lookahead_objects;         ///< the objects the sweep chose it on
-  int lookahead_trials = 0;                           ///< seeded trials per object and l in that sweep
+  int lookahead_trials = 0;                           ///< seeded trials per object and l in that sweep (0 = not recorded)
   CalibrationProvenance lookahead_provenance;
 
   /// The opening [units] of an object id, nullopt for an id the file does not list.

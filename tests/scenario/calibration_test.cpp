@@ -86,13 +86,15 @@ TEST(CalibrationTest, ShippedFileCoversEveryBundledObjectAndIsTheActiveOne) {
   }
   EXPECT_EQ(static_cast<int>(c.openings.size()), objects);
   for (const std::string& id : c.lookahead_objects) EXPECT_EQ(id.rfind("train_", 0), 0u) << "chosen on " << id;
-  if (!std::getenv("SLIPSIM_CALIBRATION")) EXPECT_EQ(CalibrationFile(), kShipped);
+  if (!std::getenv("SLIPSIM_CALIBRATION")) {
+    EXPECT_EQ(CalibrationFile(), kShipped);
+  }
   EXPECT_EQ(ActiveCalibration().lookahead, LoadCalibration(CalibrationFile()).lookahead);
 }
 
 TEST(CalibrationTest, BadFilesGiveOneLineNamingTheFile) {
   EXPECT_EQ(Error("format: slipsim-calibration-1\nopenings: [\n"),
-            "FILE:3: malformed YAML: end of sequence not found: check indentation and syntax");
+            "FILE:3: malformed YAML: end of sequence flow not found: check indentation and syntax");
   EXPECT_EQ(Error(Replace(kValid, "slipsim-calibration-1", "slipsim-calibration-9")),
             "FILE:1: key 'format': expected slipsim-calibration-1: see 'Calibration file' in assets/README.md");
   EXPECT_EQ(Error(Replace(kValid, "open_units: 5", "open_units: 16")),

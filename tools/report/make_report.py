@@ -89,7 +89,7 @@ def section_calibration(page, results, root):
     rows, differ = [], []
     for oid, o in ours["openings"]["objects"].items():
         s = shipped["openings"]["objects"].get(oid, {}).get("open_units")
-        rows.append([oid, o["open_units"], fmt(s)])
+        rows.append([oid, o["open_units"], fmt(s, 0)])
         if s != o["open_units"]:
             differ.append(oid)
     rows.append(["dpm_stopper lookahead l", ours["lookahead"]["dpm_stopper"], shipped["lookahead"]["dpm_stopper"]])
