@@ -254,6 +254,12 @@ Stats Summarize(const std::vector<Trial>& all, const std::vector<char>& slips) {
   return s;
 }
 
+// --param lookahead=N replaces --lookahead and the calibration's
+bool LookaheadParamGiven(const Options& opt) {
+  return std::any_of(opt.params.begin(), opt.params.end(),
+                     [](const std::string& p) { return p.rfind("lookahead=", 0) == 0; });
+}
+
 std::vector<EvalController> Controllers(const Options& opt) {
   std::vector<EvalController> out;
   auto with_params = [&](EvalController c) {
@@ -270,10 +276,8 @@ std::vector<EvalController> Controllers(const Options& opt) {
   if (opt.controller == "dpm_stopper") {
     if (opt.model.empty()) throw ConfigError("evaluate: the dpm_stopper needs --model MODEL.pt (from `slipsim train`)");
     main.params.emplace_back("model", opt.model);
-    const bool given = std::any_of(opt.params.begin(), opt.params.end(),
-                                   [](const std::string& p) { return p.rfind("lookahead=", 0) == 0; });
     const int lookahead = opt.lookahead >= 0 ? opt.lookahead : ActiveCalibration().lookahead;
-    if (!given && !opt.lookahead_sweep) main.params.emplace_back("lookahead", std::to_string(lookahead));
+    if (!LookaheadParamGiven(opt) && !opt.lookahead_sweep) main.params.emplace_back("lookahead", std::to_string(lookahead));
   }
   if (opt.lookahead_sweep) {
     if (opt.controller != "dpm_stopper") throw ConfigError("--lookahead-sweep: only for --controller dpm_stopper");
@@ -412,6 +416,13 @@ void Evaluate(const Options& opt) {
   fmt::print("stopping at {:.0f} deg, {} trials per object (seeds {}..{}, initial tilt +-{:.1f} deg), {:.1f} s wall on "
              "{} threads\n",
              opt.target_deg, opt.trials, opt.seed, opt.seed + opt.trials - 1, opt.tilt_jitter_deg, wall, threads);
+  // which lookahead the learned stopper ran at, and where it came from
+  if (opt.controller == "dpm_stopper" && !opt.lookahead_sweep)
+    for (const auto& [k, v] : controllers.front().params)
+      if (k == "lookahead") fmt::print("dpm_stopper at lookahead l = {}{}\n", v,
+                                       opt.lookahead < 0 && !LookaheadParamGiven(opt)
+                                           ? " (the calibrated l, " + CalibrationFile() + ")"
+                                           : "");
   fmt::print("{:<10} {:>4} {:<22} {:>9} {:>8} {:>9} {:>9} {:>8}\n", "object", "open", "controller", "mean[deg]",
              "std", "mean|.|", "max|.|", "stopped");
   for (size_t oi = 0; oi < objects.size(); ++oi)
