@@ -4,9 +4,13 @@ add_library(slip_core
   control_loop.cpp
   controller_params.cpp
   controller_registry.cpp
+  grasp_frame.cpp
   mesh_mass_properties.cpp
   pivot_model.cpp
+  robot_description.cpp
   safety_filter.cpp
+  tactile_baseline.cpp
+  tool_rotation_servo.cpp
   ur_kinematics.cpp
 )
 target_link_libraries(slip_core PUBLIC Eigen3::Eigen slip_options)

@@ -8,6 +8,7 @@
 
 #include "engine/core/command.h"
 #include "engine/core/observation.h"
+#include "engine/core/robot_description.h"
 
 namespace slip {
 
@@ -17,18 +18,6 @@ struct ControllerInfo {
   std::string name;              ///< registry name, e.g. "dpm_stopper"
   double rate_hz = 100.0;        ///< Step is called every 1 / rate_hz [s]
   bool reads_oracle = false;     ///< reads Observation::oracle (ground truth): baselines only
-};
-
-/// What the robot looks like to a controller (fixed for an episode).
-struct RobotDescription {
-  std::string arm = "ur5";
-  std::string gripper = "robotiq_2f85_tactile";
-  double tick_rate_hz = 100.0;             ///< RobotInterface::Read returns every 1 / tick_rate_hz [s]
-  double arm_control_rate_hz = 125.0;      ///< UR control cycle (125 CB3, 500 e-Series)
-  double tactile_rate_hz = 100.0;          ///< tactile frame rate
-  std::array<double, kArmJoints> joint_lower{}, joint_upper{};  ///< [rad]
-  double joint_speed_limit = M_PI;         ///< [rad/s] every joint
-  double joint_acceleration_limit = 14.0;  ///< [rad/s^2]
 };
 
 /// Read-only view of what a controller is doing, for HUDs, recorders and reports (never for other

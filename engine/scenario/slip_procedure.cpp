@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/sim/tool_rotation_drive.h"
 #include "engine/tactile/tactile_settings_loader.h"
 
 namespace slip {
@@ -92,15 +93,16 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
   // angles from here on: relative to the gripper in its slip pose (after the initial slope),
   // 0 = upright, as the paper's accelerometer read them: a sticking object starts at the slope
   const double start_angle = rig.truth().angle - p.slope;
-  rig.CommandToolRotation(p.slope);
+  ToolRotationDrive drive(rig);
+  drive.Command(p.slope);
   const int steps = static_cast<int>(std::llround(p.seconds / rig_config.world.dt));
   // stall check: the angle at the start of the current window; the first window starts once the
   // wrist has turned the slope (plus two UR cycles)
-  const double slope_time = std::abs(p.slope) / kSlipRigToolRotationRate + 0.02;
+  const double slope_time = std::abs(p.slope) / rig.description().tool_rotation_rate + 0.02;
   double window_start_time = slope_time, window_start_angle = 0.0;
   bool window_open = false;
   for (int i = 0; i < steps; ++i) {
-    if (rig.Step() == StepStatus::kFailed) return fail("slip");
+    if (drive.Step() == StepStatus::kFailed) return fail("slip");
     const SlipRigTruth& truth = rig.truth();
     const double angle = truth.angle - start_angle;  // [rad]
     r.max_angle = std::max(r.max_angle, angle);

@@ -14,6 +14,7 @@ add_library(slip_sim
   robotiq_gripper_model.cpp
   sim_robot.cpp
   slip_rig.cpp
+  tool_rotation_drive.cpp
   urdf_loader.cpp
   world.cpp
 )

@@ -1,6 +1,10 @@
 #pragma once
 // The simulated robot behind the control loop: the slip rig seen through a UR control box and a
-// 2F-85, i.e. what RTDE, the gripper registers and the tactile stream give (DESIGN.md principle 2).
+// 2F-85, i.e. what RTDE, the gripper registers and the tactile stream give. The robot-side semantics
+// are engine/core's, as a hardware robot would use them: the open-gripper baseline
+// (TactileBaseline), the tool rotation measured from the TCP pose and kToolRotation turned into
+// servoj targets (grasp_frame.h, ToolRotationServo); the rig itself sees only joint targets and
+// gripper registers.
 //
 // Latency in the loop (defaults documented in scenes/README.md):
 // - tactile frames arrive at the sensor's frame rate (100 Hz) and the controller sees the latest one;
@@ -11,7 +15,9 @@
 #include <memory>
 
 #include "engine/core/robot_interface.h"
+#include "engine/core/tactile_baseline.h"
 #include "engine/sim/slip_rig.h"
+#include "engine/sim/tool_rotation_drive.h"
 
 namespace slip {
 
@@ -19,19 +25,23 @@ struct SimRobotConfig {
   SlipRigConfig rig;                     // world, object, gripper latency, UR cycle, tactile settings, seed
   double tick_rate_hz = 100.0;           // Read() returns every 1 / tick_rate_hz [s]; dt must divide it
   double duration = 10.0;                // [s] episode length after Connect; then Read() says kFinished
-  double baseline_time = 0.05;           // [s] frames averaged into the open-gripper baseline at Connect
+  int baseline_frames = 5;               // tactile frames averaged into the open-gripper baseline at Connect
   double release_after_grasp = 0.3;      // [s] the person lets go this long after gOBJ reports an object
   bool oracle = false;                   // fill Observation::oracle (ground truth) for the oracle baseline
 };
 
 class SimRobot final : public RobotInterface {
  public:
-  /// Throws ConfigError when the physics step does not divide the tick period exactly.
+  /// Reads the arm's and gripper's URDFs for Describe. Throws ConfigError when the physics step does
+  /// not divide the tick period exactly, baseline_frames < 1 or a URDF does not load.
   explicit SimRobot(const SimRobotConfig& config);
   ~SimRobot() override;
 
+  /// Joint limits and speed from the arm's URDF, the grasp frame from the gripper's pad frames (once
+  /// connected: the built rig's, equal within rounding), the rates of the config.
   RobotDescription Describe() const override;
-  /// Builds the rig (loads the models; may throw ConfigError) and captures the baseline frame.
+  /// Builds the rig (loads the models; may throw ConfigError) and captures the baseline from the first
+  /// baseline_frames frames with the fingers open (no contact force yet).
   void Connect() override;
   void Disconnect() noexcept override;
   IoStatus Read(Observation& obs) noexcept override;
@@ -49,13 +59,14 @@ class SimRobot final : public RobotInterface {
 
  private:
   void Fill(Observation& obs) const;
-  double ToolRotation(const Eigen::Matrix3d& R_BT) const;  // [rad], R_BT: tool0 in the arm base
 
   SimRobotConfig config_;
+  RobotDescription description_;         // before Connect
   std::unique_ptr<SlipRig> rig_;
+  std::unique_ptr<ToolRotationDrive> drive_;
   int steps_per_tick_ = 1;
   double t0_ = 0.0;                      // rig time at the end of Connect [s]
-  TactileFrame baseline_;
+  TactileBaseline baseline_;
   bool fresh_ = false;
   bool first_read_ = true;
   bool released_ = false;

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "engine/core/config_error.h"
+#include "engine/core/grasp_frame.h"
 #include "engine/core/pivot_model.h"
 #include "engine/sim/rigid_body_groups.h"
 #include "engine/sim/urdf_loader.h"
@@ -17,11 +18,49 @@ constexpr double kRayLength = 0.035;       // [m]
 
 std::string AssetPath(const std::string& relative) { return std::string(SLIP_SOURCE_DIR) + "/assets/" + relative; }
 
-// tool0 orientation of the rig: approach +x, fingers closing along y, grasp axis horizontal
-Eigen::Matrix3d StartToolRotation() {
-  Eigen::Matrix3d R;
-  R << 0, 0, 1, 0, 1, 0, -1, 0, 0;
-  return R;
+// the bundled UR5 and 2F-85 where the config names none
+SlipRigConfig WithDefaultRobots(SlipRigConfig config) {
+  if (config.arm_urdf.empty()) config.arm_urdf = AssetPath("robots/ur5/ur5.urdf");
+  if (config.gripper_urdf.empty())
+    config.gripper_urdf = AssetPath("robots/robotiq_2f85_tactile/robotiq_2f85_tactile.urdf");
+  return config;
+}
+
+// tool0 in the arm base at the start: approach +x, fingers closing along y, grasp axis horizontal
+Eigen::Isometry3d StartToolPose(const SlipRigConfig& config) {
+  Eigen::Isometry3d X_B_tool = Eigen::Isometry3d::Identity();
+  X_B_tool.linear() << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+  X_B_tool.translation() = config.tool_position;
+  return X_B_tool;
+}
+
+void CheckArm(const RobotModel& arm, const std::string& file) {
+  if (arm.FindLink("tool0") < 0 || arm.MovableJoints().size() != 6)
+    ThrowConfigError({file, 0, "", ""}, "the slip rig needs a 6-joint UR arm with a tool0 frame",
+                     "use assets/robots/ur5/ur5.urdf");
+}
+
+void CheckGripper(const RobotModel& gripper, const std::string& file) {
+  if (gripper.FindLink("pad_0") < 0 || gripper.FindLink("pad_1") < 0 || gripper.MovableJoints().empty())
+    ThrowConfigError({file, 0, "", ""}, "gripper without pad_0/pad_1 frames or finger joint",
+                     "see assets/robots/robotiq_2f85_tactile");
+}
+
+// what the rig's arm and servo give a robot description: the URDF's joint limits and speeds, the
+// servo's acceleration limit and cycle, the tactile frame rate
+RobotDescription ArmDescription(const SlipRigConfig& config, const RobotModel& arm, double acceleration_limit) {
+  RobotDescription d;
+  std::array<ArmJointLimits, kArmJoints> limits;
+  const std::vector<int> movable = arm.MovableJoints();
+  for (int j = 0; j < kArmJoints; ++j) {
+    const JointModel& joint = arm.joints[movable[j]];
+    limits[j] = {joint.lower, joint.upper, joint.velocity_limit};
+  }
+  SetArmJointLimits(d, limits);
+  d.joint_acceleration_limit = acceleration_limit;
+  d.arm_control_rate_hz = config.control_rate_hz;
+  d.tactile_rate_hz = config.tactile.frame_rate_hz;
+  return d;
 }
 
 Eigen::Vector3d AngularVelocity(const Eigen::Matrix3d& R_prev, const Eigen::Matrix3d& R_next, double dt) {
@@ -60,23 +99,31 @@ std::string ResolveObjectUrdf(const std::string& name_or_file) {
                    "use an id from `slipsim objects` or a path to an object URDF");
 }
 
+RobotDescription DescribeSlipRig(const SlipRigConfig& config_in) {
+  const SlipRigConfig config = WithDefaultRobots(config_in);
+  const UrdfLoadOptions frames_only{false, false};
+  const auto arm = LoadUrdf(config.arm_urdf, frames_only);
+  CheckArm(*arm, config.arm_urdf);
+  const auto gripper = LoadUrdf(config.gripper_urdf, frames_only);
+  CheckGripper(*gripper, config.gripper_urdf);
+  RobotDescription d = ArmDescription(config, *arm, ArmServoConfig{}.acceleration_limit);
+  // the gripper's root sits on tool0; fingers open; upright = against gravity at the start pose
+  const Eigen::Vector3d up_T = StartToolPose(config).linear().transpose() * -config.world.gravity.normalized();
+  d.X_tool_grasp = GraspFrameFromPads(gripper->LinkPoseInRoot(gripper->FindLink("pad_0")),
+                                      gripper->LinkPoseInRoot(gripper->FindLink("pad_1")), up_T);
+  return d;
+}
+
 SlipRig::SlipRig(const SlipRigConfig& config)
-    : config_(config), gripper_(config.gripper), label_model_(config.label) {
-  if (config_.arm_urdf.empty()) config_.arm_urdf = AssetPath("robots/ur5/ur5.urdf");
-  if (config_.gripper_urdf.empty())
-    config_.gripper_urdf = AssetPath("robots/robotiq_2f85_tactile/robotiq_2f85_tactile.urdf");
+    : config_(WithDefaultRobots(config)), gripper_(config.gripper), label_model_(config.label) {
   world_ = std::make_unique<World>(config_.world);
   world_->AddGroundPlane(0.0);
 
   // arm: initial joints from the closed-form IK of the start tool pose
   arm_ = LoadUrdf(config_.arm_urdf);
+  CheckArm(*arm_, config_.arm_urdf);
   arm_tool_link_ = arm_->FindLink("tool0");
-  if (arm_tool_link_ < 0 || arm_->MovableJoints().size() != 6)
-    ThrowConfigError({config_.arm_urdf, 0, "", ""}, "the slip rig needs a 6-joint UR arm with a tool0 frame",
-                     "use assets/robots/ur5/ur5.urdf");
-  Eigen::Isometry3d X_B_tool = Eigen::Isometry3d::Identity();
-  X_B_tool.linear() = StartToolRotation();
-  X_B_tool.translation() = config_.tool_position;
+  const Eigen::Isometry3d X_B_tool = StartToolPose(config_);
   JointVector q_ref;
   q_ref << 0.0, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0.0;
   const auto q0 = kinematics_.InverseNearest(X_B_tool, q_ref);
@@ -90,19 +137,18 @@ SlipRig::SlipRig(const SlipRigConfig& config)
     servo.effort_limits.push_back(arm_->joints[k].effort_limit);
   }
   servo_ = std::make_unique<ArmServo>(servo);
+  description_ = ArmDescription(config_, *arm_, servo.acceleration_limit);
   servo_->Reset(std::vector<double>(q0->data(), q0->data() + 6));
   X_W_tool_start_ = X_B_tool;  // arm base at the world origin
 
   // gripper on the tool flange, fingers on the object's surface
   const auto gripper_model = LoadUrdf(config_.gripper_urdf);
+  CheckGripper(*gripper_model, config_.gripper_urdf);
   gripper_body_ = world_->AddModel(gripper_model, X_W_tool_start_);
   X_W_base_prev_ = X_W_tool_start_;
   pad_links_[0] = gripper_model->FindLink("pad_0");
   pad_links_[1] = gripper_model->FindLink("pad_1");
   const auto movable = gripper_model->MovableJoints();
-  if (pad_links_[0] < 0 || pad_links_[1] < 0 || movable.empty())
-    ThrowConfigError({config_.gripper_urdf, 0, "", ""}, "gripper without pad_0/pad_1 frames or finger joint",
-                     "see assets/robots/robotiq_2f85_tactile");
   finger_upper_ = gripper_model->joints[movable[0]].upper;
   for (size_t k = 1; k < movable.size(); ++k)
     if (gripper_model->joints[movable[k]].mimic) follower_share_ += std::abs(gripper_model->joints[movable[k]].mimic->multiplier);
@@ -147,14 +193,9 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   const Eigen::Isometry3d X1 = world_->LinkPose(gripper_body_, pad_links_[1]);
   // the rig's grasp axis points from pad 1 to pad 0: with the tool of the rig, turning the
   // wrist positively about it swings the object out in front of the fingertips, away from the palm
-  const Eigen::Vector3d axis = X1.linear().col(2);
-  Eigen::Vector3d up = -config_.world.gravity.normalized();
-  up = (up - up.dot(axis) * axis).normalized();
-  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-  X_WG.linear().col(0) = axis;
-  X_WG.linear().col(2) = up;
-  X_WG.linear().col(1) = up.cross(axis);
-  X_WG.translation() = 0.5 * (X0.translation() + X1.translation());
+  const Eigen::Isometry3d X_WG = GraspFrameFromPads(X0, X1, -config_.world.gravity.normalized());
+  const Eigen::Vector3d axis = X_WG.linear().col(0);
+  const Eigen::Vector3d up = X_WG.linear().col(2);
   Eigen::Isometry3d tilt = Eigen::Isometry3d::Identity();
   tilt.linear() = Eigen::AngleAxisd(config_.object_tilt, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Isometry3d shift(Eigen::Translation3d(0.0, 0.0, -config_.grasp_offset));
@@ -183,6 +224,7 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   gripper_.Reset(2.0 * (finger_upper_ - q_finger));
 
   X_tool_pads_ = X_W_tool_start_.inverse() * X_WG;
+  description_.X_tool_grasp = X_tool_pads_;
 
   // the hand-check quantities of the pivot
   const BodyGroupMass mp = ObjectMassAbout(*object_, object_grasp_link_);
@@ -219,15 +261,12 @@ void SlipRig::CommandGripper(uint8_t position, uint8_t speed, uint8_t force) {
 
 void SlipRig::CommandGripperForce(double newtons_per_finger) { gripper_.CommandForce(newtons_per_finger); }
 
-void SlipRig::CommandToolRotation(double angle) {
-  joint_mode_ = false;
-  tool_rotation_target_ = angle;
-}
-
 void SlipRig::CommandJointTargets(const std::array<double, 6>& q) {
-  joint_mode_ = true;
+  has_joint_targets_ = true;
   joint_targets_ = q;
 }
+
+bool SlipRig::ArmCycleDue() const { return world_->time() + 1e-12 >= next_control_tick_; }
 
 const std::vector<double>& SlipRig::arm_joint_velocities() const { return servo_->reference_velocity(); }
 
@@ -247,21 +286,7 @@ void SlipRig::DriveArm() {
   const double t = world_->time();
   if (t + 1e-12 >= next_control_tick_) {
     next_control_tick_ += servo_->config().control_period;
-    if (joint_mode_) {
-      servo_->CommandPosition(std::vector<double>(joint_targets_.begin(), joint_targets_.end()));
-    } else {
-      // the tool turns about the grasp axis through the pads' midpoint (the initial slope)
-      const double step = kSlipRigToolRotationRate * servo_->config().control_period;
-      tool_rotation_ += std::clamp(tool_rotation_target_ - tool_rotation_, -step, step);
-      const Eigen::Isometry3d X_W_pads = X_W_tool_start_ * X_tool_pads_;
-      Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
-      turn.linear() = Eigen::AngleAxisd(tool_rotation_, X_W_pads.linear().col(0)).toRotationMatrix();
-      turn.translation() = X_W_pads.translation() - turn.linear() * X_W_pads.translation();
-      JointVector q_now;
-      for (int k = 0; k < 6; ++k) q_now(k) = servo_->reference_position()[k];
-      if (const auto q = kinematics_.InverseNearest(turn * X_W_tool_start_, q_now))
-        servo_->CommandPosition(std::vector<double>(q->data(), q->data() + 6));
-    }
+    if (has_joint_targets_) servo_->CommandPosition(std::vector<double>(joint_targets_.begin(), joint_targets_.end()));
   }
   servo_->Advance(dt);
   // kinematic arm: the gripper base follows the servo reference exactly

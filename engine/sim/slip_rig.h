@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/core/robot_description.h"
 #include "engine/core/ur_kinematics.h"
 #include "engine/sim/arm_servo.h"
 #include "engine/sim/grasp_angle_sensor.h"
@@ -26,9 +27,6 @@
 #include "engine/tactile/tactile_sensor.h"
 
 namespace slip {
-
-/// How fast CommandToolRotation turns the tool about the grasp axis (the initial slope) [rad/s].
-constexpr double kSlipRigToolRotationRate = 1.0;
 
 struct SlipRigConfig {
   WorldConfig world;                       // 1 ms step, 100 PGS iterations (50 run 1.5x faster but
@@ -87,11 +85,9 @@ class SlipRig {
   // commands (what the paper's procedure or a controller does)
   void CommandGripper(uint8_t position, uint8_t speed, uint8_t force);
   void CommandGripperForce(double newtons_per_finger);
-  /// Rotates the tool about the grasp axis (through the pad midpoint) to `angle` [rad] from the
-  /// start pose; the UR servo takes it at its speed/acceleration limits.
-  void CommandToolRotation(double angle);
-  /// servoj: moves the arm to joint targets [rad] (RTDE order) at the servo's limits; replaces the
-  /// tool rotation until the next CommandToolRotation (which is again relative to the start pose).
+  /// servoj: moves the arm to joint targets [rad] (RTDE order) at the servo's speed/acceleration
+  /// limits; the latest target is taken at each UR control cycle. Until the first, the arm holds
+  /// its start joints. (A tool rotation becomes joint targets robot-side: ToolRotationServo.)
   void CommandJointTargets(const std::array<double, 6>& q);
   /// While held, gravity does not act on the object (a person holds it until the grasp closes).
   void HoldObject(bool held);
@@ -107,6 +103,14 @@ class SlipRig {
   const UrKinematics& kinematics() const { return kinematics_; }
   /// The pads' midpoint frame in tool0 (x = grasp axis, z = upright in the slip pose) [m].
   const Eigen::Isometry3d& X_tool_pads() const { return X_tool_pads_; }
+  /// tool0 in the arm base at the start, as configured (the arm base is the world origin) [m].
+  const Eigen::Isometry3d& X_base_tool_start() const { return X_W_tool_start_; }
+  /// The arm and gripper as built: joint limits and speed from the arm's URDF, the servo's
+  /// acceleration limit and control rate, the tactile frame rate, the grasp frame X_tool_pads().
+  /// (tick_rate_hz is the caller's: the rig has no control tick of its own.)
+  const RobotDescription& description() const { return description_; }
+  /// True when the next Step starts a UR control cycle (it takes the latest joint target then).
+  bool ArmCycleDue() const;
   int gripper_body() const { return gripper_body_; }
   int object_body() const { return object_body_; }
   /// The arm is kinematic (not a World body): its model and its links' poses in the world (the
@@ -155,10 +159,9 @@ class SlipRig {
   Eigen::Isometry3d X_W_base_prev_ = Eigen::Isometry3d::Identity();  // gripper base, latest step
   Eigen::Vector3d base_velocity_ = Eigen::Vector3d::Zero();          // of the base origin [m/s]
   Eigen::Vector3d base_omega_ = Eigen::Vector3d::Zero();             // [rad/s]
-  double tool_rotation_target_ = 0.0;      // [rad]
-  bool joint_mode_ = false;                // servoj targets instead of the tool rotation
+  bool has_joint_targets_ = false;         // a servoj target was commanded (else: hold the start)
   std::array<double, 6> joint_targets_{};  // [rad]
-  double tool_rotation_ = 0.0;             // current commanded rotation, rate limited [rad]
+  RobotDescription description_;
   double next_control_tick_ = 0.0;         // [s]
   double next_gap_time_ = 0.0;             // [s]
   std::array<Eigen::Vector3d, kTaxelsPerPad> taxel_points_[2];
@@ -168,6 +171,11 @@ class SlipRig {
   double pad_friction_ = 1.0;              // the pads' Coulomb coefficient [-]
   std::array<double, 2> tangential_force_{};  // friction force each pad carries [N]
 };
+
+/// The rig's arm and gripper from their URDFs alone, before a rig is built: as SlipRig::description()
+/// (the grasp frame from the gripper's pad frames with the fingers open; the built rig's agrees within
+/// rounding). Throws ConfigError when a URDF does not load or lacks what the rig needs.
+RobotDescription DescribeSlipRig(const SlipRigConfig& config);
 
 /// The bundled object URDF for an id (train_a, train_b, object_3..8), or the argument itself if it
 /// is a path to a file. Throws ConfigError for an unknown id.

@@ -10,6 +10,7 @@
 #include "engine/render/rig_camera.h"
 #include "engine/render/world_render_adapter.h"
 #include "engine/sim/slip_rig.h"
+#include "engine/sim/tool_rotation_drive.h"
 
 namespace slip {
 namespace {
@@ -26,8 +27,9 @@ std::unique_ptr<SlipRig> SlippingRig() {
   for (int i = 0; i < 300; ++i) rig->Step();
   rig->CommandGripper(static_cast<uint8_t>(rig->gripper_status().g_po - 9), 0, 255);
   for (int i = 0; i < 300; ++i) rig->Step();
-  rig->CommandToolRotation(10.0 * M_PI / 180.0);
-  for (int i = 0; i < 1000; ++i) rig->Step();
+  ToolRotationDrive drive(*rig);
+  drive.Command(10.0 * M_PI / 180.0);
+  for (int i = 0; i < 1000; ++i) drive.Step();
   return rig;
 }
 

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/scenario/slip_procedure.h"
+#include "engine/sim/tool_rotation_drive.h"
 
 namespace slip {
 namespace {
@@ -23,8 +24,9 @@ void BM_SlipRigStep(benchmark::State& state) {
   for (int i = 0; i < 300; ++i) rig.Step();
   rig.CommandGripper(static_cast<uint8_t>(rig.gripper_status().g_po - (train_b ? 9 : 5)), 0, 255);
   for (int i = 0; i < 300; ++i) rig.Step();
-  rig.CommandToolRotation(10.0 * M_PI / 180.0);
-  for (auto _ : state) benchmark::DoNotOptimize(rig.Step());
+  ToolRotationDrive drive(rig);
+  drive.Command(10.0 * M_PI / 180.0);
+  for (auto _ : state) benchmark::DoNotOptimize(drive.Step());
   state.counters["angle_deg"] = rig.truth().angle * 180.0 / M_PI;
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);

@@ -8,6 +8,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/core/pivot_model.h"
+#include "engine/sim/tool_rotation_drive.h"
 #include "tests/support/inline_urdf.h"
 #include "tests/support/temp_dir.h"
 
@@ -99,10 +100,11 @@ TEST(SlipRigTest, FullGraspHoldsTheObjectWithinHalfADegreeForFiveSeconds) {
   rig.CommandGripper(255, 255, 255);
   for (int i = 0; i < 300; ++i) rig.Step();
   rig.HoldObject(false);
-  rig.CommandToolRotation(10.0 * kDeg);
-  for (int i = 0; i < 500; ++i) rig.Step();
+  ToolRotationDrive drive(rig);
+  drive.Command(10.0 * kDeg);
+  for (int i = 0; i < 500; ++i) drive.Step();
   const double start = rig.truth().angle;
-  for (int i = 0; i < 5000; ++i) ASSERT_EQ(rig.Step(), StepStatus::kOk);
+  for (int i = 0; i < 5000; ++i) ASSERT_EQ(drive.Step(), StepStatus::kOk);
   EXPECT_LT(std::abs(rig.truth().angle - start), 0.5 * kDeg);
   EXPECT_GT(rig.truth().normal_force[0], 200.0);
   EXPECT_EQ(rig.gripper_status().g_obj, 2);  // stopped on the object while closing
@@ -133,10 +135,11 @@ TEST(SlipRigTest, SameSeedSameRunAndTheLabelModelMatchesThePaper) {
     config.seed = seed;
     SlipRig rig(config);
     rig.CommandGripperForce(1.0);
-    rig.CommandToolRotation(10.0 * kDeg);
+    ToolRotationDrive drive(rig);
+    drive.Command(10.0 * kDeg);
     std::vector<double> out;
     for (int i = 0; i < 1500; ++i) {
-      rig.Step();
+      drive.Step();
       out.push_back(rig.truth().angle);
       if (rig.tactile().FrameReady())
         for (uint16_t v : rig.tactile().frame().s) out.push_back(v);
