@@ -46,6 +46,8 @@ void SimRobot::Connect() {
   }
   t0_ = rig_->time();
   first_read_ = true;
+  released_ = false;
+  grasp_seen_since_ = -1.0;
   R_BT_start_ = rig_->kinematics().Forward(Eigen::Map<const JointVector>(rig_->arm_joints().data())).linear();
   drive_ = std::make_unique<ToolRotationDrive>(*rig_);
 }

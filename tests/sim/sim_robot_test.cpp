@@ -87,15 +87,18 @@ TEST(SimRobotTest, ToolRotationCommandTurnsAtTheSlopeRateAndReportsTheTurn) {
   Observation obs;
   ASSERT_EQ(robot.Read(obs), IoStatus::kOk);
   EXPECT_DOUBLE_EQ(obs.tool_rotation, 0.0);
+  // the servo's targets turn at the slope rate; the arm follows them a little behind (the UR servo's
+  // acceleration limit), overshoots by a few hundredths of a degree and lands on the target
   const double rate = robot.Describe().tool_rotation_rate;
-  double previous = 0.0;
-  for (int tick = 0; tick < 50; ++tick) {
+  double reached_9_deg = -1.0;
+  for (int tick = 0; tick < 100; ++tick) {
     ASSERT_EQ(robot.Write(Turn(10.0 * kDeg)), IoStatus::kOk);
     ASSERT_EQ(robot.Read(obs), IoStatus::kOk);
-    EXPECT_LE(obs.tool_rotation - previous, rate * 0.01 * 1.01) << tick;
-    EXPECT_LE(obs.tool_rotation, 10.0 * kDeg + 1e-9) << tick;
-    previous = obs.tool_rotation;
+    if (reached_9_deg < 0.0 && obs.tool_rotation >= 9.0 * kDeg) reached_9_deg = obs.time;
+    EXPECT_LE(obs.tool_rotation, 10.1 * kDeg) << tick;
   }
+  EXPECT_GE(reached_9_deg, 9.0 * kDeg / rate);
+  EXPECT_LT(reached_9_deg, 9.0 * kDeg / rate + 0.1);
   EXPECT_NEAR(obs.tool_rotation, 10.0 * kDeg, 1e-6);
 }
 

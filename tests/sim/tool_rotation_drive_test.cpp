@@ -39,16 +39,16 @@ TEST(ToolRotationDriveTest, TurnsTheToolAboutThePadsMidpoint) {
   const Eigen::Isometry3d& X_TG = rig.description().X_tool_grasp;
   const Eigen::Isometry3d start = rig.X_base_tool_start();
   drive.Command(10.0 * kDeg);
+  // the servo's rotation advances by the slope rate per UR cycle (8 ms), no faster
+  const double cycle_step = rig.description().tool_rotation_rate / rig.description().arm_control_rate_hz;
   double previous = 0.0;
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < 1000; ++i) {
     ASSERT_EQ(drive.Step(), StepStatus::kOk);
-    const double turned = ToolRotationAboutGraspAxis(start.linear(), Tool(rig).linear(), X_TG);
-    // at most the slope rate (1 rad/s), never past the target
-    EXPECT_LE(turned - previous, rig.description().tool_rotation_rate * 1e-3 * 1.01) << i;
-    EXPECT_LE(turned, 10.0 * kDeg + 1e-9) << i;
-    previous = turned;
+    EXPECT_LE(drive.servo().rotation() - previous, cycle_step * (1.0 + 1e-12)) << i;
+    previous = drive.servo().rotation();
   }
-  EXPECT_NEAR(previous, 10.0 * kDeg, 1e-6);
+  // the arm has followed: the tool turned by the target about the grasp axis
+  EXPECT_NEAR(ToolRotationAboutGraspAxis(start.linear(), Tool(rig).linear(), X_TG), 10.0 * kDeg, 1e-6);
   EXPECT_NEAR(((Tool(rig) * X_TG).translation() - (start * X_TG).translation()).norm(), 0.0, 1e-6);
   EXPECT_DOUBLE_EQ(drive.servo().rotation(), 10.0 * kDeg);
 }
