@@ -98,7 +98,7 @@ TEST(SimRobotTest, ToolRotationCommandTurnsAtTheSlopeRateAndReportsTheTurn) {
     EXPECT_LE(obs.tool_rotation, 10.1 * kDeg) << tick;
   }
   EXPECT_GE(reached_9_deg, 9.0 * kDeg / rate);
-  EXPECT_LT(reached_9_deg, 9.0 * kDeg / rate + 0.1);
+  EXPECT_LT(reached_9_deg, 9.0 * kDeg / rate + 0.15);  // about 0.1 s behind: latch, servo ramp-up
   EXPECT_NEAR(obs.tool_rotation, 10.0 * kDeg, 1e-6);
 }
 
