@@ -4,6 +4,7 @@ add_library(slip_core
   control_loop.cpp
   controller_params.cpp
   controller_registry.cpp
+  fault_injecting_robot.cpp
   mesh_mass_properties.cpp
   pivot_model.cpp
   robot_interface.cpp

@@ -56,7 +56,7 @@ void Experiment::Reset(uint64_t seed) {
   const IoStatus status = loop_->Start(*controller_);
   if (status == IoStatus::kFailed) {
     failed_ = true;
-    failure_ = robot_->rig().world().failure();
+    failure_ = loop_->failure_reason();
   }
   finished_ = status != IoStatus::kOk;
   Record();
@@ -82,7 +82,7 @@ bool Experiment::StepControl() {
   wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (status == IoStatus::kFailed) {
     failed_ = true;
-    failure_ = robot_->rig().world().failure();
+    failure_ = loop_->failure_reason();
   }
   finished_ = status != IoStatus::kOk;
   Record();
@@ -134,6 +134,8 @@ ExperimentMetrics Experiment::Metrics() const {
   m.duration = robot_->time();
   m.ticks = loop_->ticks();
   m.step_latency = loop_->StepLatency();
+  m.deadlines = loop_->deadlines();
+  m.safety = loop_->safety();
   m.wall_seconds = wall_seconds_;
   m.stop_time = controller_->Telemetry().stop_time;
   m.target = target_;

@@ -69,6 +69,8 @@ struct ExperimentMetrics {
   double orientation_turn = 0.0;           // [rad] max |tool rotation - its value at that reference|
   std::int64_t ticks = 0;
   LatencySummary step_latency;             // controller Step wall time
+  DeadlineStats deadlines;                 // missed deadlines of the control loop
+  SafetyFilterStats safety;                // what the safety filter changed
   double wall_seconds = 0.0;               // [s] wall time of the run
 };
 

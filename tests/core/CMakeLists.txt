@@ -1,3 +1,3 @@
 slip_add_test(slip_core_tests unit
-  SOURCES config_error_test.cpp control_loop_test.cpp controller_params_test.cpp controller_registry_test.cpp safety_filter_test.cpp ur_kinematics_test.cpp mesh_mass_properties_test.cpp pivot_model_test.cpp
-  LIBS slip_core)
+  SOURCES config_error_test.cpp control_loop_test.cpp controller_params_test.cpp controller_registry_test.cpp fault_injecting_robot_test.cpp safety_filter_test.cpp ur_kinematics_test.cpp mesh_mass_properties_test.cpp pivot_model_test.cpp
+  LIBS slip_core slip_test_support)

@@ -2,3 +2,8 @@ slip_add_test(slip_sim_tests sim
   SOURCES arm_servo_test.cpp grasp_angle_sensor_test.cpp mesh_loader_test.cpp pad_compliance_test.cpp rigid_body_groups_test.cpp robotiq_gripper_model_test.cpp slip_rig_test.cpp ur5_model_test.cpp urdf_loader_test.cpp
     world_test.cpp
   LIBS slip_sim)
+# SimRobot: the RobotInterface contract and the control loop's safety on the simulated robot
+# (robot_contract.cpp defines this program's allocation counter)
+slip_add_test(slip_sim_robot_tests sim
+  SOURCES sim_robot_test.cpp ../support/robot_contract.cpp
+  LIBS slip_sim slip_test_support)

@@ -16,11 +16,11 @@ bool HasReason(const RobotInterface& robot) {
   return reason != nullptr && std::strlen(reason) > 0;
 }
 
-// Connect, the first Read, then Hold every tick until the robot stops saying kOk (or max_ticks)
-IoStatus RunToEnd(RobotInterface& robot, int max_ticks, Observation& obs) {
+// the first Read, then `cmd` every tick until the robot stops saying kOk (or max_ticks)
+IoStatus RunToEnd(RobotInterface& robot, int max_ticks, Observation& obs, const Command& cmd = Command::Hold()) {
   IoStatus status = robot.Read(obs);
   for (int i = 0; i < max_ticks && status == IoStatus::kOk; ++i) {
-    status = robot.Write(Command::Hold());
+    status = robot.Write(cmd);
     if (status == IoStatus::kOk) status = robot.Read(obs);
   }
   return status;
@@ -118,7 +118,7 @@ TEST_P(RobotContractTest, FailedIsStickyAndSaysWhy) {
   std::unique_ptr<RobotInterface> robot = c.make_failing();
   robot->Connect();
   Observation obs;
-  ASSERT_EQ(RunToEnd(*robot, c.max_ticks, obs), IoStatus::kFailed);
+  ASSERT_EQ(RunToEnd(*robot, c.max_ticks, obs, Command::Gripper(255, 255, 255)), IoStatus::kFailed);
   EXPECT_TRUE(HasReason(*robot));
   const double end = obs.time;
   for (int i = 0; i < 3; ++i) {
@@ -142,9 +142,10 @@ TEST_P(RobotContractTest, ReadAndWriteDoNotAllocate) {
   turn.arm_mode = ArmMode::kToolRotation;
   turn.tool_rotation = 0.01;
   const Command commands[] = {Command::Hold(), Command::Gripper(100, 50, 50), servo, turn};
+  constexpr int kTicks = 40;
   const long before = Allocations();
   IoStatus status = IoStatus::kOk;
-  for (int i = 0; i < 40 && status == IoStatus::kOk; ++i) {
+  for (int i = 0; i < kTicks && status == IoStatus::kOk; ++i) {
     Command cmd = commands[i % 4];
     if (cmd.arm_mode == ArmMode::kServoJoints) cmd.joint_targets = obs.joint_positions;
     status = robot->Write(cmd);
@@ -153,7 +154,7 @@ TEST_P(RobotContractTest, ReadAndWriteDoNotAllocate) {
   }
   const long allocations = Allocations() - before;
   EXPECT_EQ(status, IoStatus::kOk) << robot->failure_reason();
-  EXPECT_EQ(allocations, 0);
+  EXPECT_LE(allocations, c.allocations_per_tick * kTicks);
 }
 
 }  // namespace

@@ -24,11 +24,15 @@ struct RobotContractCase {
   /// A fresh, unconnected robot whose episode ends with kFinished within `max_ticks` reads when it is
   /// sent Hold every tick.
   std::function<std::unique_ptr<RobotInterface>()> make;
-  /// A fresh, unconnected robot that returns kFailed within `max_ticks` reads under Hold (a broken
-  /// link, blown-up physics).
+  /// A fresh, unconnected robot that returns kFailed within `max_ticks` reads while it is sent a
+  /// full gripper close every tick (a broken link, blown-up physics).
   std::function<std::unique_ptr<RobotInterface>()> make_failing;
   int max_ticks = 1000;
   double time_tolerance = 1e-9;                                   ///< [s] per-tick clock advance
+  /// Heap allocations a Read + Write pair may make: 0 for anything that talks to hardware. A
+  /// simulator whose physics step allocates states its measured figure here, so it cannot grow
+  /// unnoticed.
+  long allocations_per_tick = 0;
 };
 
 class RobotContractTest : public ::testing::TestWithParam<RobotContractCase> {};

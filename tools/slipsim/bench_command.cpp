@@ -68,6 +68,7 @@ nlohmann::json RunCase(const BenchCase& b, const BenchOptions& o) {
   j["real_time_factor"] = m.wall_seconds > 0.0 ? m.duration / m.wall_seconds : 0.0;
   j["step_latency_p50_us"] = m.step_latency.p50 * 1e6;
   j["step_latency_p99_us"] = m.step_latency.p99 * 1e6;
+  j["missed_deadlines"] = DeadlinesJson(m.deadlines);
   j["physics_share"] = m.wall_seconds > 0.0 ? std::max(0.0, 1.0 - controller_seconds / m.wall_seconds) : 0.0;
   nlohmann::json r = ExperimentMetricsJson(m);
   r["orientation_turn_deg"] = m.orientation_turn * kRadToDeg;
@@ -78,10 +79,11 @@ nlohmann::json RunCase(const BenchCase& b, const BenchOptions& o) {
 
 void PrintText(const nlohmann::json& j) {
   const nlohmann::json& r = j["results"];
-  fmt::print("{:<17} {:>6.2f} s sim  RTF {:>5.1f}x  step p50 {:>6.1f} us  p99 {:>6.1f} us  physics {:>5.1f} %\n",
+  fmt::print("{:<17} {:>6.2f} s sim  RTF {:>5.1f}x  step p50 {:>6.1f} us  p99 {:>6.1f} us  physics {:>5.1f} %  "
+             "missed deadlines {}\n",
              j["experiment"].get<std::string>(), j["simulated_s"].get<double>(), j["real_time_factor"].get<double>(),
              j["step_latency_p50_us"].get<double>(), j["step_latency_p99_us"].get<double>(),
-             100.0 * j["physics_share"].get<double>());
+             100.0 * j["physics_share"].get<double>(), j["missed_deadlines"]["total"].get<std::int64_t>());
   const std::string name = j["experiment"].get<std::string>();
   if (name == "keep_orientation") {
     fmt::print("{:<17} drift {:.2f} deg while the wrist turned {:.1f} deg (final tilt {:.2f} deg, phase {})\n", "",

@@ -74,6 +74,7 @@ struct Trial {
   bool stopped = false;
   bool failed = false;
   std::string failure;
+  DeadlineStats deadlines;     // missed deadlines of the trial's control loop
   double wall = 0.0;           // [s]
 };
 
@@ -107,6 +108,7 @@ Trial RunTrial(const ExperimentConfig& config, double target, double settle) {
   Trial t;
   t.failed = m.failed;
   t.failure = m.failure;
+  t.deadlines = m.deadlines;
   t.final_angle = m.final_angle;
   t.offset = m.final_angle - target;
   t.stopped = m.stop_time >= 0.0;
@@ -223,6 +225,7 @@ void CalibrateTimed(EvalObject& o, const Options& opt) {
 struct Stats {
   double mean = 0.0, std = 0.0, mean_abs = 0.0, max_abs = 0.0;
   int stopped = 0, failed = 0;
+  DeadlineStats deadlines;  // summed over every trial, excluded ones included
   int no_slip = 0;  // trials left out: the object does not reach the target even when nothing stops it
 };
 
@@ -230,6 +233,11 @@ struct Stats {
 Stats Summarize(const std::vector<Trial>& all, const std::vector<char>& slips) {
   Stats s;
   std::vector<Trial> trials;
+  for (const Trial& t : all) {
+    s.deadlines.step_overruns += t.deadlines.step_overruns;
+    s.deadlines.tick_overruns += t.deadlines.tick_overruns;
+    s.deadlines.late_reads += t.deadlines.late_reads;
+  }
   for (size_t i = 0; i < all.size(); ++i) {
     if (slips[i]) {
       trials.push_back(all[i]);
@@ -294,7 +302,8 @@ std::vector<EvalController> Controllers(const Options& opt) {
 nlohmann::json StatsJson(const Stats& s) {
   return {{"mean_offset_deg", s.mean * kRadToDeg}, {"std_offset_deg", s.std * kRadToDeg},
           {"mean_abs_offset_deg", s.mean_abs * kRadToDeg}, {"max_abs_offset_deg", s.max_abs * kRadToDeg},
-          {"stopped", s.stopped}, {"failed", s.failed}, {"no_slip_trials_excluded", s.no_slip}};
+          {"stopped", s.stopped}, {"failed", s.failed}, {"no_slip_trials_excluded", s.no_slip},
+          {"missed_deadlines", DeadlinesJson(s.deadlines)}};
 }
 
 void Evaluate(const Options& opt) {

@@ -17,6 +17,10 @@ nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 }  // namespace
 
+nlohmann::json DeadlinesJson(const DeadlineStats& d) {
+  return {{"total", d.total()}, {"step", d.step_overruns}, {"tick", d.tick_overruns}, {"late_reads", d.late_reads}};
+}
+
 nlohmann::json ExperimentMetricsJson(const ExperimentMetrics& m) {
   nlohmann::json j{{"controller", m.controller},
                    {"oracle", m.oracle},
@@ -35,6 +39,11 @@ nlohmann::json ExperimentMetricsJson(const ExperimentMetrics& m) {
                    {"step_latency_p50_us", m.step_latency.p50 * 1e6},
                    {"step_latency_p99_us", m.step_latency.p99 * 1e6},
                    {"step_latency_max_us", m.step_latency.max * 1e6},
+                   {"missed_deadlines", DeadlinesJson(m.deadlines)},
+                   {"safety_filter", {{"rejected_non_finite", m.safety.rejected_non_finite},
+                                      {"clamped_joints", m.safety.clamped_joints},
+                                      {"rate_limited_joints", m.safety.rate_limited_joints},
+                                      {"rate_limited_tool_rotations", m.safety.rate_limited_tool_rotations}}},
                    {"wall_time_s", m.wall_seconds},
                    {"real_time_factor", m.wall_seconds > 0.0 ? Finite(m.duration / m.wall_seconds) : nullptr}};
   if (m.oracle) j["oracle_notice"] = kOracleNotice;
@@ -48,6 +57,9 @@ void PrintExperimentText(const std::string& scene, const ExperimentMetrics& m, c
   if (m.oracle) fmt::print("{}\n", kOracleNotice);
   fmt::print("scene {}: controller {}, {:.2f} s simulated in {} ticks\n", scene, m.controller, m.duration, m.ticks);
   fmt::print("status: {}\n", m.failed ? "FAILED: " + m.failure : "ok");
+  if (m.deadlines.total() > 0)
+    fmt::print("missed deadlines: {} (step {}, tick {}, late reads {})\n", m.deadlines.total(),
+               m.deadlines.step_overruns, m.deadlines.tick_overruns, m.deadlines.late_reads);
   if (want("final_angle_deg")) fmt::print("final angle {:.2f} deg (target {:.1f} deg)\n", m.final_angle * kRadToDeg, m.target * kRadToDeg);
   if (want("offset_deg")) fmt::print("offset {:+.2f} deg (positive = overshoot)\n", m.offset * kRadToDeg);
   if (want("max_angle_deg")) fmt::print("max angle {:.2f} deg\n", m.max_angle * kRadToDeg);

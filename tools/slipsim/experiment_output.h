@@ -13,6 +13,8 @@ namespace slip::cli {
 constexpr const char* kOracleNotice =
     "ORACLE: this controller read the simulator's ground truth (an upper-bound baseline, not a sensor-based result)";
 
+/// Missed deadlines as JSON: {"total", "step", "tick", "late_reads"} (counts of ticks).
+nlohmann::json DeadlinesJson(const DeadlineStats& d);
 /// The metrics as JSON (angles in degrees); "oracle" and, when set, "oracle_notice" always present.
 nlohmann::json ExperimentMetricsJson(const ExperimentMetrics& m);
 /// Text lines; `metrics` (names of ExperimentMetricNames) limits them (empty = all).

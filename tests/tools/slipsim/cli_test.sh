@@ -139,11 +139,13 @@ names = [e["experiment"] for e in a["experiments"]]
 assert names == ["stop_train_b", "keep_orientation", "centrifugal"], names
 for x, y in zip(a["experiments"], b["experiments"]):
     rx, ry = dict(x["results"]), dict(y["results"])
-    for k in ("wall_time_s", "real_time_factor", "step_latency_p50_us", "step_latency_p99_us", "step_latency_max_us"):
+    for k in ("wall_time_s", "real_time_factor", "step_latency_p50_us", "step_latency_p99_us", "step_latency_max_us",
+              "missed_deadlines"):  # wall-clock figures
         rx.pop(k, None); ry.pop(k, None)
     assert rx == ry, (rx, ry)
     assert x["real_time_factor"] > 0 and x["step_latency_p99_us"] >= x["step_latency_p50_us"] >= 0
     assert x["results"]["oracle"] is True
+    assert x["missed_deadlines"]["total"] >= 0 and set(x["results"]["safety_filter"]) >= {"rate_limited_joints"}
 PY
 
 echo "cli: $passes passed, $fails failed"
