@@ -52,23 +52,24 @@ struct World::Impl {
   std::string CheckState() const {
     for (size_t id = 0; id < bodies.size(); ++id) {
       const BulletBody& b = *bodies[id];
-      const std::string who = "body " + std::to_string(id) + " ('" + b.model->name + "')";
+      // the body's name only for a failure (a step that passes allocates nothing here)
+      auto who = [&] { return "body " + std::to_string(id) + " ('" + b.model->name + "')"; };
       if (b.rigid) {
         const btTransform& X = b.rigid->getWorldTransform();
         const Eigen::Vector3d v = FromBt(b.rigid->getLinearVelocity());
         const Eigen::Vector3d w = FromBt(b.rigid->getAngularVelocity());
-        if (!FromBt(X.getOrigin()).allFinite() || !v.allFinite() || !w.allFinite()) return who + ": NaN state";
-        if (v.norm() > config.max_linear_speed) return who + ": runaway linear speed " + std::to_string(v.norm()) + " m/s";
-        if (w.norm() > config.max_angular_speed) return who + ": runaway angular speed " + std::to_string(w.norm()) + " rad/s";
+        if (!FromBt(X.getOrigin()).allFinite() || !v.allFinite() || !w.allFinite()) return who() + ": NaN state";
+        if (v.norm() > config.max_linear_speed) return who() + ": runaway linear speed " + std::to_string(v.norm()) + " m/s";
+        if (w.norm() > config.max_angular_speed) return who() + ": runaway angular speed " + std::to_string(w.norm()) + " rad/s";
         continue;
       }
       const btMultiBody& mb = *b.multibody;
       for (int l = 0; l < mb.getNumLinks(); ++l) {
         const double q = mb.getJointPos(l), qd = mb.getJointVel(l);
-        if (!std::isfinite(q) || !std::isfinite(qd)) return who + ": NaN joint state";
+        if (!std::isfinite(q) || !std::isfinite(qd)) return who() + ": NaN joint state";
         const bool prismatic = mb.getLink(l).m_jointType == btMultibodyLink::ePrismatic;
         const double limit = prismatic ? config.max_linear_speed : config.max_angular_speed;
-        if (std::abs(qd) > limit) return who + ": runaway joint speed " + std::to_string(qd);
+        if (std::abs(qd) > limit) return who() + ": runaway joint speed " + std::to_string(qd);
       }
     }
     return {};

@@ -36,11 +36,11 @@ SimRobotConfig Failing() {
   return c;
 }
 
-// SimRobot's Read steps the physics, and the step allocates: measured 124 per 10 ms tick (about 12
-// per 1 ms step: the rig's per-step joint vectors and movable-joint lists, World::CheckState's body
-// names, World::JointPositions / JointVelocities / Contacts results). SimRobot is not real-time
-// (real_time() is false); a hardware robot allows none.
-constexpr long kSimAllocationsPerTick = 150;
+// SimRobot's Read steps the physics, and the step allocates: measured 94 per 10 ms tick (about 9 per
+// 1 ms step: SlipRig::DriveArm's joint vectors and RobotModel::MovableJoints lists, the vectors
+// World::JointPositions / JointVelocities / Contacts return). SimRobot is not real-time (real_time()
+// is false); a hardware robot allows none.
+constexpr long kSimAllocationsPerTick = 110;
 
 INSTANTIATE_TEST_SUITE_P(
     SimRobot, RobotContractTest,
