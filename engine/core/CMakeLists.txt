@@ -4,10 +4,12 @@ add_library(slip_core
   control_loop.cpp
   controller_params.cpp
   controller_registry.cpp
+  fault_injecting_robot.cpp
   grasp_frame.cpp
   mesh_mass_properties.cpp
   pivot_model.cpp
   robot_description.cpp
+  robot_interface.cpp
   safety_filter.cpp
   tactile_baseline.cpp
   tool_rotation_servo.cpp
