@@ -1,5 +1,6 @@
 # slip_controllers: the built-in controllers (one folder each) and their registry. Compiled against
-# engine/core (and engine/dpm for the learned ones), never engine/sim.
+# engine/core and the DPM's inference library (slip_dpm) only: no simulator, scenarios, Bullet,
+# LibTorch or HDF5 (tests/layering checks the includes and a controller-only program's libraries).
 add_library(slip_controllers
   builtin_controllers.cpp
   centrifugal_whip/centrifugal_whip_controller.cpp

@@ -3,7 +3,7 @@
 #   1. the models: inspect the UR5, list the eight objects
 #   2. grid-search every object's opening (SPEC: smallest of 0..15 units slipping past 90 deg in 7 s)
 #   3. collect 200 demonstrations of the training objects (HDF5)
-#   4. train the DPM (LibTorch)
+#   4. train the DPM (LibTorch): model.pt and the plain weight file model.weights.json that inference reads
 #   5. analyze it on the test split (MC dropout, Fig. 5-7)
 #   6. evaluate the stopping experiment on all eight objects (DPM, oracle and timed baselines,
 #      lookahead sweep; Fig. 8)
@@ -21,6 +21,7 @@ report="$root/out/report"
 stamps="$out/.stamps"
 mkdir -p "$out" "$report" "$stamps"
 slipsim="$build_dir/tools/slipsim/slipsim"
+slipsim_train="$build_dir/tools/slipsim/slipsim_train"   # what `slipsim train` runs
 py=/usr/bin/python3   # Debian's python3 with matplotlib (tools/debian-packages.txt)
 seed="${REPRODUCE_SEED:-1}"
 demos="${REPRODUCE_DEMOS:-200}"
@@ -32,13 +33,13 @@ t_start=$(date +%s)
 
 say() { printf '[reproduce] %s\n' "$*" >&2; }
 
-# hash of a step's inputs: its name and command line, the binary, and every input file's content
+# hash of a step's inputs: its name and command line, the binaries, and every input file's content
 inputs_hash() {
   local name="$1"; shift
   local -a files=("$@")
   {
     echo "$name"
-    sha256sum "$slipsim" | cut -d' ' -f1
+    sha256sum "$slipsim" "$slipsim_train" | cut -d' ' -f1
     for f in "${files[@]}"; do
       if [[ -d "$f" ]]; then find "$f" -type f -print0 | sort -z | xargs -0 sha256sum
       elif [[ -f "$f" ]]; then sha256sum "$f"
@@ -142,11 +143,11 @@ step 1 "inspect the UR5, list the objects" models "$root/assets" -- models
 step 2 "grid search of the opening, 8 objects" gridsearch "$root/assets/objects" -- gridsearch
 step 3 "collect $demos demonstrations (seed $seed)" collect "$root/assets $out/gridsearch" -- collect
 step 4 "train the DPM" train "$out/dataset.h5" -- train
-step 5 "analyze the DPM on the test split (500 MC passes)" analyze "$out/model.pt $out/dataset.h5" -- analyze
+step 5 "analyze the DPM on the test split (500 MC passes)" analyze "$out/model.weights.json $out/dataset.h5" -- analyze
 step 6 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines, lookahead sweep" evaluate \
-  "$out/model.pt $root/assets/objects" -- evaluate
-step 7 "dynamic experiments and the headless benchmark" dynamic "$out/model.pt $root/scenes" -- dynamic
-step 8 "frame strips of the experiments (headless EGL)" strips "$out/model.pt $root/scenes $root/assets" -- strips
+  "$out/model.weights.json $root/assets/objects" -- evaluate
+step 7 "dynamic experiments and the headless benchmark" dynamic "$out/model.weights.json $root/scenes" -- dynamic
+step 8 "frame strips of the experiments (headless EGL)" strips "$out/model.weights.json $root/scenes $root/assets" -- strips
 say "9/$total report"
 make_report
 say "done in $(( $(date +%s) - t_start )) s: $report/index.html"

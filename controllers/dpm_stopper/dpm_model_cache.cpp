@@ -5,7 +5,7 @@
 #include <mutex>
 
 #include "engine/dpm/dpm_model.h"
-#include "engine/dpm/dpm_predictor.h"
+#include "engine/dpm/dpm_weight_file.h"
 
 namespace slip {
 namespace {
@@ -31,9 +31,11 @@ std::map<std::string, Entry>& Cache() {
 
 std::shared_ptr<const DpmModel> SharedDpmModel(const std::string& path) {
   const std::lock_guard<std::mutex> lock(CacheMutex());
+  // the file inference reads: the plain weight file (next to an archive's name)
+  const std::string file = DpmWeightFilePath(path);
   std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  const auto mtime = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
+  const auto size = std::filesystem::file_size(file, ec);
+  const auto mtime = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(file, ec);
   auto it = Cache().find(path);
   if (it != Cache().end() && (it->second.in_memory || (!ec && it->second.size == size && it->second.mtime == mtime)))
     return it->second.model;

@@ -1,17 +1,32 @@
-# slip_dpm: the Deep Predictive Model (datasets in HDF5, windowing/balancing, the LibTorch network and its
-# training, MC-dropout analysis) and its allocation-free Eigen inference for controllers.
+# The Deep Predictive Model in three libraries, so that a process links only what it uses.
+# slip_dpm: inference for controllers: the model, its plain weight file, the allocation-free Eigen
+# forward pass with the MC-dropout belief, the streaming predictor, the features. No LibTorch, HDF5 or
+# simulator.
 add_library(slip_dpm
+  dpm_features.cpp
+  dpm_forward.cpp
+  dpm_predictor.cpp
+  dpm_weight_file.cpp
+)
+target_link_libraries(slip_dpm PUBLIC slip_core Eigen3::Eigen slip_options
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+# slip_dpm_learning: demonstrations collected on the slip rig, the HDF5 dataset, windowing/balancing/
+# split, the MC-dropout analysis. The simulator and HDF5, no LibTorch (collect and analyze train nothing).
+add_library(slip_dpm_learning
   dpm_analysis.cpp
   dpm_collect.cpp
   dpm_dataset_file.cpp
   dpm_demonstration.cpp
-  dpm_features.cpp
-  dpm_forward.cpp
-  dpm_model_file.cpp
-  dpm_predictor.cpp
   dpm_samples.cpp
+)
+target_link_libraries(slip_dpm_learning PUBLIC slip_dpm slip_core Eigen3::Eigen slip_options
+  PRIVATE slip_scenario slip_hdf5 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+# slip_dpm_training: the LibTorch network, its training and the LibTorch archive; linked by
+# slipsim_train, the tests and the benchmark only.
+add_library(slip_dpm_training
+  dpm_model_archive.cpp
   dpm_torch_net.cpp
   dpm_training.cpp
 )
-target_link_libraries(slip_dpm PUBLIC slip_core Eigen3::Eigen slip_options
-  PRIVATE slip_scenario slip_torch slip_hdf5 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(slip_dpm_training PUBLIC slip_dpm_learning slip_dpm slip_torch slip_options
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)

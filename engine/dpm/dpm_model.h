@@ -1,6 +1,6 @@
 #pragma once
 // The loaded Deep Predictive Model (weights as Eigen matrices, normalization, metadata), immutable once
-// loaded. Shared by the predictor, the analysis and the model-file reader/writer; no LibTorch types.
+// loaded. Shared by the predictor, the analysis, the plain weight file and the archive; no LibTorch types.
 
 #include <Eigen/Core>
 #include <array>

@@ -23,10 +23,7 @@ struct DpmBelief {
   std::array<double, kDpmHorizon> mean{}, sigma{}, lower95{}, upper95{};
 };
 
-class DpmModel;  // a loaded, immutable model (weights, normalization, metadata)
-
-/// Reads a model file; throws ConfigError("<file>: <problem>") on a missing/corrupt file or mismatch.
-std::shared_ptr<const DpmModel> LoadDpmModel(const std::string& path);
+class DpmModel;  // a loaded, immutable model (weights, normalization, metadata): LoadDpmModel, dpm_weight_file.h
 
 /// Streaming inference for a controller: all buffers allocated in the constructor; Push/Predict/Belief
 /// never allocate, block or throw.

@@ -127,4 +127,13 @@ void DpmWindowTargets(const DpmDataset& dataset, const DpmSample& s, bool true_a
   for (int k = 0; k < kDpmHorizon; ++k) out[k] = a[s.t + k];
 }
 
+DpmPreparedData PrepareDpmData(const DpmDataset& dataset, const DpmDataConfig& c) {
+  DpmPreparedData d;
+  const std::vector<DpmSample> all = DpmAllWindows(dataset);
+  d.windows = static_cast<int>(all.size());
+  d.balanced = DpmBalance(dataset, all, c.balance, c.seed);
+  d.split = DpmSplitByDemo(dataset, d.balanced, c.split, c.seed ^ 0x5bd1e995ULL);
+  return d;
+}
+
 }  // namespace slip

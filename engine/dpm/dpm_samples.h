@@ -67,4 +67,19 @@ void DpmWindowInput(const DpmFeatureTable& features, const DpmSample& sample, co
 /// The targets of one example [rad]: label (training) or true angle (evaluation), k = 0..kDpmHorizon-1.
 void DpmWindowTargets(const DpmDataset& dataset, const DpmSample& sample, bool true_angle, double* out);
 
+/// The examples of a dataset as training and analysis both build them (same seeds -> same split).
+struct DpmPreparedData {
+  int windows = 0;                 // every valid window before balancing
+  std::vector<DpmSample> balanced; // after balancing
+  DpmSplit split;
+};
+
+struct DpmDataConfig {
+  DpmBalanceConfig balance;
+  DpmSplitConfig split;
+  uint64_t seed = 1;               // balancing and split
+};
+
+DpmPreparedData PrepareDpmData(const DpmDataset& dataset, const DpmDataConfig& config);
+
 }  // namespace slip

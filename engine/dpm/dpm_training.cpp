@@ -9,7 +9,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_forward.h"
-#include "engine/dpm/dpm_model_file.h"
+#include "engine/dpm/dpm_weight_file.h"
 #include "engine/dpm/dpm_torch_net.h"
 
 namespace slip {
@@ -45,15 +45,6 @@ double Loss(DpmNet& net, const torch::Tensor& x, const torch::Tensor& y) {
 }
 
 }  // namespace
-
-DpmPreparedData PrepareDpmData(const DpmDataset& dataset, const DpmDataConfig& c) {
-  DpmPreparedData d;
-  const std::vector<DpmSample> all = DpmAllWindows(dataset);
-  d.windows = static_cast<int>(all.size());
-  d.balanced = DpmBalance(dataset, all, c.balance, c.seed);
-  d.split = DpmSplitByDemo(dataset, d.balanced, c.split, c.seed ^ 0x5bd1e995ULL);
-  return d;
-}
 
 double DpmEvaluateLoss(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
                        const std::vector<DpmSample>& samples, double* rmse) {

@@ -12,21 +12,6 @@
 
 namespace slip {
 
-/// The examples of a dataset as training and analysis both build them (same seeds -> same split).
-struct DpmPreparedData {
-  int windows = 0;                 // every valid window before balancing
-  std::vector<DpmSample> balanced; // after balancing
-  DpmSplit split;
-};
-
-struct DpmDataConfig {
-  DpmBalanceConfig balance;
-  DpmSplitConfig split;
-  uint64_t seed = 1;               // balancing and split
-};
-
-DpmPreparedData PrepareDpmData(const DpmDataset& dataset, const DpmDataConfig& config);
-
 struct DpmTrainConfig {
   DpmArchitecture architecture;
   DpmDataConfig data;

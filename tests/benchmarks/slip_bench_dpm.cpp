@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "engine/dpm/dpm_model_file.h"
+#include "engine/dpm/dpm_weight_file.h"
 #include "engine/dpm/dpm_predictor.h"
 #include "engine/dpm/dpm_torch_net.h"
 

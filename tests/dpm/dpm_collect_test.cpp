@@ -8,8 +8,9 @@
 
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_dataset_file.h"
-#include "engine/dpm/dpm_model_file.h"
+#include "engine/dpm/dpm_model_archive.h"
 #include "engine/dpm/dpm_predictor.h"
+#include "engine/dpm/dpm_weight_file.h"
 #include "engine/dpm/dpm_training.h"
 #include "tests/support/temp_dir.h"
 

@@ -7,7 +7,7 @@
 #include <cstdlib>
 
 #include "engine/dpm/dpm_predictor.h"
-#include "engine/dpm/dpm_model_file.h"
+#include "engine/dpm/dpm_weight_file.h"
 #include "tests/dpm/dpm_test_data.h"
 #include "tests/support/temp_dir.h"
 
@@ -38,8 +38,8 @@ namespace {
 
 TEST(DpmPredictorAlloc, CyclicCallsDoNotAllocate) {
   testing::TempDir dir;
-  SaveDpmModel(dir.Path("m.pt"), testing::RandomModel(DpmArchitecture{}));
-  DpmPredictor p(LoadDpmModel(dir.Path("m.pt")));
+  WriteDpmWeightFile(dir.Path("m.weights.json"), testing::RandomModel(DpmArchitecture{}));
+  DpmPredictor p(LoadDpmModel(dir.Path("m.weights.json")));
   const DpmDemonstration d = testing::RampDemo("a", 40, 0.2, 2.0, 4);
   p.Reset(d.BaselineFrame());
   // the counter itself works

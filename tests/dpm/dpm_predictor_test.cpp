@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/dpm/dpm_forward.h"
-#include "engine/dpm/dpm_model_file.h"
+#include "engine/dpm/dpm_weight_file.h"
 #include "engine/dpm/dpm_samples.h"
 #include "tests/dpm/dpm_test_data.h"
 #include "tests/support/temp_dir.h"
@@ -13,8 +13,8 @@ namespace {
 
 TEST(DpmPredictor, StreamsTheWindowAsTheDatasetBuildsIt) {
   testing::TempDir dir;
-  const std::string file = dir.Path("m.pt");
-  SaveDpmModel(file, testing::RandomModel(DpmArchitecture{}));
+  const std::string file = dir.Path("m.weights.json");
+  WriteDpmWeightFile(file, testing::RandomModel(DpmArchitecture{}));
   const auto model = LoadDpmModel(file);
   DpmPredictor p(model);
   EXPECT_DOUBLE_EQ(p.frame_rate_hz(), 100.0);

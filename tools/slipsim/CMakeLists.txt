@@ -1,6 +1,13 @@
+# slipsim: every command; it links no LibTorch, so a command starts in a fraction of a second.
+# `slipsim train` execs slipsim_train (built next to it, the one program with LibTorch) on the same
+# command line; both declare the train options from train_command.cpp.
 add_executable(slipsim main.cpp inspect_command.cpp objects_command.cpp run_command.cpp slip_command.cpp)
-target_sources(slipsim PRIVATE collect_command.cpp train_command.cpp analyze_command.cpp)
-target_link_libraries(slipsim PRIVATE slip_dpm)
+target_sources(slipsim PRIVATE collect_command.cpp train_command.cpp training_program.cpp analyze_command.cpp)
+target_link_libraries(slipsim PRIVATE slip_dpm_learning)
+add_executable(slipsim_train train_main.cpp train_command.cpp)
+target_link_libraries(slipsim_train PRIVATE slip_dpm_training slip_dpm_learning slip_core CLI11::CLI11 fmt::fmt
+  nlohmann_json::nlohmann_json slip_options)
+add_dependencies(slipsim slipsim_train)
 target_link_libraries(slipsim PRIVATE slip_scenario slip_sim slip_core CLI11::CLI11 spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json slip_options)
 target_sources(slipsim PRIVATE evaluate_command.cpp experiment_output.cpp)

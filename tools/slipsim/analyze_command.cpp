@@ -13,8 +13,8 @@
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_analysis.h"
 #include "engine/dpm/dpm_dataset_file.h"
-#include "engine/dpm/dpm_predictor.h"
-#include "engine/dpm/dpm_training.h"
+#include "engine/dpm/dpm_samples.h"
+#include "engine/dpm/dpm_weight_file.h"
 #include "tools/slipsim/dpm_progress_bar.h"
 #include "slip_build_info.h"
 
@@ -197,7 +197,7 @@ void RunAnalyze(const AnalyzeOptions& o) {
 void AddAnalyzeCommand(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   auto* cmd = app.add_subcommand("analyze", "MC-dropout analysis of a model on its test split (the paper's Fig. 5-7)");
-  cmd->add_option("--model", o->model, "Model file from `slipsim train`")->required();
+  cmd->add_option("--model", o->model, "Model from `slipsim train` (.pt or its .weights.json)")->required();
   cmd->add_option("--data", o->data, "The dataset it was trained on (or a held-out one with --split all)")->required();
   cmd->add_option("--out", o->out, "Folder for analysis.json, CSVs, table.md and PNG plots")->required();
   cmd->add_option("--passes", o->passes, "MC dropout passes per window")->check(CLI::Range(1, 1000));

@@ -16,6 +16,7 @@
 #include "tools/slipsim/run_command.h"
 #include "tools/slipsim/slip_command.h"
 #include "tools/slipsim/train_command.h"
+#include "tools/slipsim/training_program.h"
 #include "tools/slipsim/view_command.h"
 #include "slip_build_info.h"
 
@@ -31,7 +32,8 @@ int main(int argc, char** argv) {
   slip::cli::AddSlipCommand(app);
   slip::cli::AddGridSearchCommand(app);
   slip::cli::AddCollectCommand(app);
-  slip::cli::AddTrainCommand(app);
+  // the training runs in slipsim_train (LibTorch): this process hands it the command line
+  slip::cli::AddTrainCommand(app, [argv](const slip::cli::TrainOptions&) { slip::cli::ExecTrainingProgram(argv); });
   slip::cli::AddAnalyzeCommand(app);
   slip::cli::AddBenchCommand(app);
   slip::cli::AddEvaluateCommand(app);

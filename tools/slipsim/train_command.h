@@ -1,9 +1,23 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <functional>
+#include <string>
+
+#include "engine/dpm/dpm_training.h"
+
 namespace slip::cli {
 
-/// `slipsim train`: the DPM from an HDF5 dataset -> model file.
-void AddTrainCommand(CLI::App& app);
+/// What `slipsim train` was asked for.
+struct TrainOptions {
+  std::string data, out;
+  DpmTrainConfig config;
+  bool json = false;
+  bool quiet = false;
+};
+
+/// `slipsim train`: the DPM from an HDF5 dataset -> model files. Declared once for both programs:
+/// in slipsim, `run` hands the command line to slipsim_train; in slipsim_train, `run` trains.
+void AddTrainCommand(CLI::App& app, std::function<void(const TrainOptions&)> run);
 
 }  // namespace slip::cli

@@ -129,6 +129,18 @@ PY
 
 # bench: a missing model is one line and exit 2; the same seeds give the same results (oracle, short)
 expect_bad bench_missing_model "$tmp/none.pt: no such model file" bench --model "$tmp/none.pt"
+
+# the learning commands: help from slipsim itself; train runs in slipsim_train (the one program with
+# LibTorch), whose errors come back as one line and exit 2; a model of an older slipsim is refused
+for sub in collect train analyze; do
+  "$slipsim" "$sub" --help >"$tmp/help" 2>&1
+  check "$sub --help" test $? -eq 0
+done
+"$slipsim" train --help >"$tmp/help" 2>&1
+check "train --help lists its options" grep -q -- "--hidden" "$tmp/help"
+expect_bad train_missing_data "$tmp/none.h5" train --data "$tmp/none.h5" --out "$tmp/m.pt" --quiet
+printf 'PK\003\004' >"$tmp/old.pt"
+expect_bad run_old_model "no plain weight file $tmp/old.weights.json" run "$stop" --set "controller.params.model=$tmp/old.pt"
 "$slipsim" bench --estimator oracle --duration-s 2 --json >"$tmp/b1.json" 2>/dev/null
 check "bench exit 0" test $? -eq 0
 "$slipsim" bench --estimator oracle --duration-s 2 --json >"$tmp/b2.json" 2>/dev/null

@@ -1,0 +1,75 @@
+// slipsim_train: the one program that links LibTorch. `slipsim train ARGS` execs it with the same
+// command line (training_program.h), so every other command of slipsim starts without loading
+// LibTorch; it can also be run directly (`slipsim_train train ARGS`).
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "engine/core/config_error.h"
+#include "engine/dpm/dpm_dataset_file.h"
+#include "engine/dpm/dpm_model_archive.h"
+#include "engine/dpm/dpm_training.h"
+#include "engine/dpm/dpm_weight_file.h"
+#include "slip_build_info.h"
+#include "tools/slipsim/dpm_progress_bar.h"
+#include "tools/slipsim/train_command.h"
+
+namespace slip::cli {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+void RunTrain(const TrainOptions& o) {
+  const DpmDataset dataset = ReadDpmDataset(o.data);
+  ProgressBar bar(!o.quiet);
+  const DpmTrainResult r = TrainDpm(dataset, o.config, [&](const DpmEpochReport& e, int batch, int batches) {
+    const std::string val = batch == batches ? fmt::format("val {:.4f} ({:.1f} deg rmse){}", e.validation_loss,
+                                                           e.validation_rmse * kRadToDeg, e.best ? " *" : "")
+                                             : std::string();
+    bar.Update(fmt::format("epoch {}", e.epoch), batch, batches, fmt::format("train {:.4f} {}", e.train_loss, val));
+    if (batch == batches) bar.Finish();
+  });
+  bar.Finish();
+  SaveDpmModel(o.out, r.model);
+  const std::string weights = DpmWeightFilePath(o.out);
+  const DpmEpochReport& best = r.epochs[r.best_epoch - 1];
+  const DpmSplit& s = r.data.split;
+  if (o.json) {
+    nlohmann::json j = nlohmann::json::parse(r.model.metadata_json);
+    j.erase("normalization");
+    j["out"] = o.out;
+    j["weights"] = weights;
+    std::cout << j.dump(1) << "\n";
+  } else {
+    fmt::print("{} windows -> {} balanced: {} train / {} validation / {} test examples from {} / {} / {} demos\n",
+               r.data.windows, r.data.balanced.size(), s.train.size(), s.validation.size(), s.test.size(),
+               s.train_demos.size(), s.validation_demos.size(), s.test_demos.size());
+    fmt::print("best epoch {} of {}: validation loss {:.4f} (rmse {:.2f} deg over 20 steps), {:.1f} s -> {} and {}\n",
+               r.best_epoch, r.epochs.size(), best.validation_loss, best.validation_rmse * kRadToDeg,
+               r.epochs.back().seconds, o.out, weights);
+  }
+}
+
+}  // namespace
+}  // namespace slip::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"slipsim_train: the DPM's training (LibTorch); `slipsim train` runs it"};
+  app.set_version_flag("--version", SLIP_VERSION);
+  app.require_subcommand(1);
+  slip::cli::AddTrainCommand(app, slip::cli::RunTrain);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const slip::ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
