@@ -8,6 +8,7 @@ function(slip_add_test name label)
 endfunction()
 include(GoogleTest)
 
+add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(tactile)
 add_subdirectory(sim)

@@ -6,6 +6,7 @@ add_library(slip_core
   controller_registry.cpp
   mesh_mass_properties.cpp
   pivot_model.cpp
+  robot_interface.cpp
   safety_filter.cpp
   ur_kinematics.cpp
 )

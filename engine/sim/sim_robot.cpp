@@ -63,10 +63,17 @@ void SimRobot::Connect() {
   baseline_.d = {0, 0};
   t0_ = rig_->time();
   first_read_ = true;
+  ended_ = IoStatus::kOk;
+  reason_ = "";
   R_BT_start_ = rig_->kinematics().Forward(Eigen::Map<const JointVector>(rig_->arm_joints().data())).linear();
 }
 
 void SimRobot::Disconnect() noexcept { rig_.reset(); }
+
+const char* SimRobot::failure_reason() const noexcept {
+  if (reason_[0] == '\0' && ended_ == IoStatus::kFailed && rig_) return rig_->world().failure().c_str();
+  return reason_;
+}
 
 double SimRobot::time() const { return rig_ ? rig_->time() - t0_ : 0.0; }
 
@@ -98,13 +105,17 @@ void SimRobot::Fill(Observation& obs) const {
 }
 
 IoStatus SimRobot::Read(Observation& obs) noexcept {
-  if (!rig_) return IoStatus::kFailed;
+  if (!rig_) {
+    reason_ = "SimRobot: not connected";
+    return IoStatus::kFailed;
+  }
+  if (ended_ != IoStatus::kOk) return ended_;
   // advance the physics to the next tick; the person lets go once the gripper holds the object
   fresh_ = first_read_;
   const int steps = first_read_ ? 0 : steps_per_tick_;  // the first read returns the state at Connect
   first_read_ = false;
   for (int i = 0; i < steps; ++i) {
-    if (rig_->Step() == StepStatus::kFailed) return IoStatus::kFailed;
+    if (rig_->Step() == StepStatus::kFailed) return ended_ = IoStatus::kFailed;
     fresh_ = fresh_ || rig_->tactile().FrameReady();
     if (!released_) {
       const bool holding = rig_->gripper_status().g_obj == static_cast<uint8_t>(GripperObjectStatus::kStoppedClosing);
@@ -116,11 +127,16 @@ IoStatus SimRobot::Read(Observation& obs) noexcept {
     }
   }
   Fill(obs);
-  return time() + 1e-12 >= config_.duration ? IoStatus::kFinished : IoStatus::kOk;
+  if (time() + 1e-12 >= config_.duration) ended_ = IoStatus::kFinished;
+  return ended_;
 }
 
 IoStatus SimRobot::Write(const Command& cmd) noexcept {
-  if (!rig_) return IoStatus::kFailed;
+  if (!rig_) {
+    reason_ = "SimRobot: not connected";
+    return IoStatus::kFailed;
+  }
+  if (ended_ != IoStatus::kOk) return ended_;
   switch (cmd.arm_mode) {
     case ArmMode::kHold:
       break;

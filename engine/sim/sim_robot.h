@@ -34,8 +34,12 @@ class SimRobot final : public RobotInterface {
   /// Builds the rig (loads the models; may throw ConfigError) and captures the baseline frame.
   void Connect() override;
   void Disconnect() noexcept override;
+  /// After kFinished or kFailed, Read and Write return it again and leave the rig as it is.
   IoStatus Read(Observation& obs) noexcept override;
   IoStatus Write(const Command& cmd) noexcept override;
+  /// "not connected", or the physics' failure ("t = ... s: runaway linear speed ...").
+  const char* failure_reason() const noexcept override;
+  bool real_time() const noexcept override { return false; }
 
   /// The rig, for recorders, metrics and rendering (ground truth included: never for controllers).
   const SlipRig& rig() const { return *rig_; }
@@ -58,6 +62,8 @@ class SimRobot final : public RobotInterface {
   TactileFrame baseline_;
   bool fresh_ = false;
   bool first_read_ = true;
+  IoStatus ended_ = IoStatus::kOk;       // kFinished or kFailed once Read or Write returned it
+  const char* reason_ = "";
   bool released_ = false;
   double grasp_seen_since_ = -1.0;       // rig time gOBJ first reported an object [s]
   Eigen::Matrix3d R_BT_start_ = Eigen::Matrix3d::Identity();

@@ -38,6 +38,8 @@ class ScriptedRobot : public RobotInterface {
     written.push_back(cmd);
     return IoStatus::kOk;
   }
+  const char* failure_reason() const noexcept override { return ""; }
+  bool real_time() const noexcept override { return false; }
   std::string log;
   std::vector<Command> written;
 
@@ -89,19 +91,19 @@ TEST(ControlLoopTest, ControllerRateMustMatchTheRobotTick) {
   ScriptedRobot robot(4);
   EchoTime controller(125.0);
   ControlLoop loop(robot);
-  EXPECT_THROW(loop.Start(controller), ConfigError);
+  EXPECT_THROW(static_cast<void>(loop.Start(controller)), ConfigError);
 }
 
 TEST(ControlLoopTest, SwapResetsTheNewControllerWithTheLatestObservation) {
   ScriptedRobot robot(10);
   EchoTime first, second;
   ControlLoop loop(robot);
-  loop.Start(first);
-  loop.Tick();
-  loop.Tick();
+  ASSERT_EQ(loop.Start(first), IoStatus::kOk);
+  ASSERT_EQ(loop.Tick(), IoStatus::kOk);
+  ASSERT_EQ(loop.Tick(), IoStatus::kOk);
   loop.SwapController(second);
   EXPECT_DOUBLE_EQ(second.reset_time, 0.02);
-  loop.Tick();
+  ASSERT_EQ(loop.Tick(), IoStatus::kOk);
   EXPECT_EQ(second.steps, 1);
   EXPECT_EQ(first.steps, 2);
 }
