@@ -1,6 +1,7 @@
 #include "controllers/builtin_controllers.h"
 
 #include "controllers/centrifugal_whip/centrifugal_whip_controller.h"
+#include "controllers/common/free_slip_controller.h"
 #include "controllers/dpm_stopper/dpm_stopper.h"
 #include "controllers/hold_orientation/hold_orientation_controller.h"
 #include "controllers/keyboard/keyboard_controller.h"
@@ -16,6 +17,8 @@ void RegisterBuiltinControllers(ControllerRegistry& r) {
              MakeTimedStopper);
   r.Register("oracle_stopper", "ORACLE upper bound: reads the true angle, closes when it will reach the target",
              MakeOracleStopper);
+  r.Register("free_slip", "the grasp procedure, then hold the slope: nothing stops the object (open_units)",
+             MakeFreeSlip);
   r.Register("keyboard", "a person's controller for the viewer (queued open/close/turn/slope events)",
              MakeKeyboardController);
   r.Register("hold_orientation", "dynamic (a): the wrist turns, the grip regulates slip to keep the world orientation",

@@ -40,7 +40,7 @@ void CentrifugalWhipController::Reset(const RobotDescription& robot, const Obser
   start_ = hold_ = first.joint_positions;
   braking_ = false;
   telemetry_ = ControllerTelemetry{};
-  telemetry_.phase = grasp_.phase_name();
+  telemetry_.phase = grasp_.telemetry_phase();
   telemetry_.target = config_.target;
 }
 
@@ -79,7 +79,7 @@ Command CentrifugalWhipController::Step(const Observation& obs) noexcept {
   switch (stage_) {
     case Stage::kGrasp:
       c = grasp_.Step(obs, estimator_.Ready() && estimator_.Current() < config_.validation);
-      telemetry_.phase = grasp_.phase_name();
+      telemetry_.phase = grasp_.telemetry_phase();
       if (grasp_.slipping()) {
         estimator_.LockForceReference();  // validated at the opening: the grip the DPM was trained at
         stage_ = Stage::kWhip;
@@ -90,7 +90,7 @@ Command CentrifugalWhipController::Step(const Observation& obs) noexcept {
     case Stage::kWhip:
     case Stage::kCoast: {
       // the swinging joint runs to its end at the servo's speed and acceleration limits and stays there
-      telemetry_.phase = stage_ == Stage::kWhip ? "whip" : "coast";
+      telemetry_.phase = stage_ == Stage::kWhip ? ControllerPhase::kWhip : ControllerPhase::kCoast;
       c.arm_mode = ArmMode::kServoJoints;
       c.joint_targets = start_;
       c.joint_targets[config_.joint] = start_[config_.joint] + std::copysign(SwingProfile(obs.time - whip_start_), config_.swing);
@@ -114,7 +114,7 @@ Command CentrifugalWhipController::Step(const Observation& obs) noexcept {
     }
     case Stage::kStopped:
     case Stage::kMissed:
-      telemetry_.phase = stage_ == Stage::kStopped ? "stopped" : "missed";
+      telemetry_.phase = stage_ == Stage::kStopped ? ControllerPhase::kStopped : ControllerPhase::kMissed;
       c = Brake(obs);
       break;
   }

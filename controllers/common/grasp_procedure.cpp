@@ -24,18 +24,18 @@ GraspProcedureConfig GraspProcedureConfig::FromParams(const ControllerParams& p)
   return c;
 }
 
-const char* GraspPhaseName(GraspPhase phase) {
+ControllerPhase TelemetryPhase(GraspPhase phase) noexcept {
   switch (phase) {
-    case GraspPhase::kGrasp: return "grasp";
-    case GraspPhase::kRelease: return "release";
-    case GraspPhase::kOpen: return "open";
-    case GraspPhase::kValidate: return "validate";
-    case GraspPhase::kSlope: return "slope";
-    case GraspPhase::kSlip: return "slip";
-    case GraspPhase::kDone: return "stopped";
-    case GraspPhase::kAborted: return "aborted";
+    case GraspPhase::kGrasp: return ControllerPhase::kGrasp;
+    case GraspPhase::kRelease: return ControllerPhase::kRelease;
+    case GraspPhase::kOpen: return ControllerPhase::kOpen;
+    case GraspPhase::kValidate: return ControllerPhase::kValidate;
+    case GraspPhase::kSlope: return ControllerPhase::kSlope;
+    case GraspPhase::kSlip: return ControllerPhase::kSlip;
+    case GraspPhase::kDone: return ControllerPhase::kStopped;
+    case GraspPhase::kAborted: return ControllerPhase::kAborted;
   }
-  return "";
+  return ControllerPhase::kNone;
 }
 
 bool BothPadsTouch(const Observation& obs, double counts) noexcept {

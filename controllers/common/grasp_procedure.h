@@ -1,5 +1,5 @@
 #pragma once
-// The paper's grasp procedure as a reusable state machine for controllers (SPEC.md section 1):
+// The paper's grasp procedure, written once, as a reusable state machine for controllers:
 // full grasp (255/255/255), wait for the person to let go, open n units from where the fingers
 // stopped (gPO), validate, give the initial slope with the wrist, then hand over to the
 // controller's own logic (a stopper, a keep-orientation loop, ...). Observation-only: gripper
@@ -9,6 +9,7 @@
 
 #include "engine/core/command.h"
 #include "engine/core/controller_params.h"
+#include "engine/core/controller_phase.h"
 #include "engine/core/observation.h"
 
 namespace slip {
@@ -48,7 +49,8 @@ enum class GraspPhase : std::uint8_t {
   kAborted,    ///< grasp or validation failed: holds
 };
 
-const char* GraspPhaseName(GraspPhase phase);
+/// The telemetry phase of a procedure phase (kDone reads kStopped).
+ControllerPhase TelemetryPhase(GraspPhase phase) noexcept;
 
 /// Both pads feel the object: the sum of each pad's counts minus its baseline exceeds `counts`
 /// (signed, so taxel noise averages out: 100 counts/N, sigma 5 per taxel -> about 26 per pad).
@@ -65,7 +67,7 @@ class GraspProcedure {
   Command Close(const Observation& obs, std::uint8_t speed, std::uint8_t force) noexcept;
 
   GraspPhase phase() const { return phase_; }
-  const char* phase_name() const { return GraspPhaseName(phase_); }
+  ControllerPhase telemetry_phase() const { return TelemetryPhase(phase_); }
   bool slipping() const { return phase_ == GraspPhase::kSlip; }
   /// [s] robot time the slope was commanded; -1 before.
   double slope_time() const { return slope_time_; }

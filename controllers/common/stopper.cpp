@@ -24,7 +24,7 @@ void Stopper::Reset(const RobotDescription& robot, const Observation& first) {
   procedure_.Reset(config_.grasp, first);
   telemetry_ = ControllerTelemetry{};
   telemetry_.target = config_.target;
-  telemetry_.phase = procedure_.phase_name();
+  telemetry_.phase = procedure_.telemetry_phase();
   ResetEstimator(robot, first);
 }
 
@@ -40,7 +40,7 @@ Command Stopper::Step(const Observation& obs) noexcept {
   } else {
     c = procedure_.Step(obs, FrameValid(obs));
   }
-  telemetry_.phase = procedure_.phase_name();
+  telemetry_.phase = procedure_.telemetry_phase();
   telemetry_.target = config_.target;
   return c;
 }

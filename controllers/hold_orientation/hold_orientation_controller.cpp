@@ -50,7 +50,7 @@ void HoldOrientationController::Reset(const RobotDescription&, const Observation
   integral_ = setpoint_ = 0.0;
   position_ = 0;
   telemetry_ = ControllerTelemetry{};
-  telemetry_.phase = grasp_.phase_name();
+  telemetry_.phase = grasp_.telemetry_phase();
   telemetry_.target = config_.hold_tilt;
 }
 
@@ -111,7 +111,7 @@ Command HoldOrientationController::Step(const Observation& obs) noexcept {
     case Stage::kGrasp:
       // the paper's procedure; its initial slope starts the slip
       c = grasp_.Step(obs, estimator_.Ready() && estimator_.Current() < config_.validation);
-      telemetry_.phase = grasp_.phase_name();
+      telemetry_.phase = grasp_.telemetry_phase();
       if (grasp_.slipping()) {
         estimator_.LockForceReference();  // validated at the opening: the grip the DPM was trained at
         stage_ = Stage::kApproach;
@@ -164,7 +164,9 @@ Command HoldOrientationController::Step(const Observation& obs) noexcept {
       c.tool_rotation = tool_command_;
       break;
   }
-  static const char* const kPhases[] = {"", "approach", "catch", "hold", "lock", "done"};
+  static constexpr ControllerPhase kPhases[] = {ControllerPhase::kNone, ControllerPhase::kApproach,
+                                                ControllerPhase::kCatch, ControllerPhase::kHold,
+                                                ControllerPhase::kLock, ControllerPhase::kDone};
   if (stage_ != Stage::kGrasp) telemetry_.phase = kPhases[static_cast<int>(stage_)];
   return c;
 }

@@ -14,7 +14,7 @@ void KeyboardController::Reset(const RobotDescription&, const Observation& first
   position_ = first.gripper.g_pr;
   rotation_ = first.tool_rotation;
   telemetry_ = ControllerTelemetry{};
-  telemetry_.phase = "manual";
+  telemetry_.phase = ControllerPhase::kManual;
 }
 
 bool KeyboardController::Push(KeyboardEvent event) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/core/command.h"
+#include "engine/core/controller_phase.h"
 #include "engine/core/observation.h"
 
 namespace slip {
@@ -34,7 +35,7 @@ struct RobotDescription {
 /// Read-only view of what a controller is doing, for HUDs, recorders and reports (never for other
 /// controllers' decisions). Fields a controller does not use stay at their defaults.
 struct ControllerTelemetry {
-  const char* phase = "";                                  ///< e.g. "grasp", "validate", "slip", "stopped"
+  ControllerPhase phase = ControllerPhase::kNone;          ///< what it is doing (grasp, validate, slip, ...)
   double estimate = std::numeric_limits<double>::quiet_NaN();  ///< [rad] its in-hand angle estimate
   bool has_prediction = false;
   std::array<double, kPredictionHorizon> prediction{};    ///< [rad] v[0..19]

@@ -8,14 +8,19 @@
 #include <random>
 #include <thread>
 
+#include "controllers/common/free_slip_controller.h"
 #include "engine/core/config_error.h"
+#include "engine/core/controller_phase.h"
+#include "engine/scenario/episode.h"
 #include "engine/scenario/slip_procedure.h"
+#include "engine/sim/sim_robot.h"
 
 namespace slip {
 namespace {
 
-constexpr int kGridMaxUnits = 15;       // SPEC: 0..15 units
-constexpr double kGridSeconds = 7.0;    // SPEC: slips past 90 deg within 7 s
+constexpr int kGridMaxUnits = 15;         // the paper's range of openings: 0..15 units
+constexpr double kGridSeconds = 7.0;      // it slips past 90 deg within 7 s
+constexpr double kProcedureBudget = 6.0;  // [s] robot time allowed before the slope
 
 uint64_t SplitMix(uint64_t z) {
   z += 0x9e3779b97f4a7c15ULL;
@@ -41,6 +46,19 @@ void ParallelFor(int n, int jobs, Fn fn) {
   worker();
   for (auto& t : threads) t.join();
 }
+
+// the accelerometer model on the simulated object, and the truth beside it
+class SimLabelSource final : public DpmLabelSource {
+ public:
+  explicit SimLabelSource(const SimRobot& robot) : robot_(robot) {}
+  DpmLabel Read(const Observation&) override {
+    const SlipRigTruth& truth = robot_.rig().truth();
+    return {truth.label_angle, truth.angle};
+  }
+
+ private:
+  const SimRobot& robot_;
+};
 
 // the grid search of all objects at once: tasks ordered by opening, a task skipped once a smaller
 // opening of its object has slipped (so the smallest slipping opening is always evaluated)
@@ -87,78 +105,140 @@ std::map<std::string, int> GridSearchAll(const std::vector<std::string>& objects
 
 uint64_t DpmDemoSeed(uint64_t seed, int index) { return SplitMix(SplitMix(seed) ^ static_cast<uint64_t>(index)); }
 
-DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmCollectProgress& progress) {
-  if (c.objects.empty()) throw ConfigError("collect: no objects given");
-  if (c.demos < 1) throw ConfigError("collect: --demos must be at least 1");
-  const int jobs = Jobs(c.jobs);
-  DpmCollectResult result;
-
-  // 1. openings: given, or grid-searched with nominal settings
-  std::vector<std::string> to_search;
-  for (const std::string& o : c.objects) {
-    ResolveObjectUrdf(o);  // unknown ids throw here
-    auto it = c.openings.find(o);
-    if (it != c.openings.end()) {
-      result.openings[o] = it->second;
-    } else if (std::find(to_search.begin(), to_search.end(), o) == to_search.end()) {
-      to_search.push_back(o);
+DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, DpmLabelSource& labels,
+                                 const DpmRecordConfig& c, DpmDemonstration info) {
+  DpmRecording r;
+  r.demo = std::move(info);
+  r.demo.time_to_180 = -1.0;
+  Episode episode(robot, controller);
+  auto fail = [&](const std::string& why) {
+    r.failed = true;
+    r.failure = why;
+    return r;
+  };
+  const bool running = episode.Start();
+  r.demo.baseline = episode.observation().tactile_baseline.s;
+  if (episode.failed()) return fail(episode.failure());
+  if (!running) return fail("the episode ended before the slope");
+  DpmLabel previous = labels.Read(episode.observation());
+  double previous_time = episode.observation().time;
+  bool sloped = false;
+  double t0 = 0.0;
+  DpmLabel start;  // label and truth at the slope command, minus the slope
+  // stall windows: the first starts once the wrist has turned the slope (at 1 rad/s, plus two UR cycles)
+  double window_start_time = std::abs(c.slope) + 0.02, window_start_angle = 0.0;
+  bool window_open = false;
+  for (;;) {
+    const bool more = episode.Tick();
+    if (episode.failed()) return fail(episode.failure());
+    const Observation& obs = episode.observation();
+    const DpmLabel now = labels.Read(obs);
+    const ControllerPhase phase = controller.Telemetry().phase;
+    if (phase == ControllerPhase::kAborted) return fail("the grasp procedure aborted (no valid grasp)");
+    if (!sloped && SlopeCommanded(phase)) {
+      // commanded on the previous observation: angles from the slip pose on
+      sloped = true;
+      t0 = previous_time;
+      start.label = previous.label - c.slope;
+      start.truth = previous.truth - c.slope;
     }
+    previous = now;
+    previous_time = obs.time;
+    if (sloped) {
+      const double t = obs.time - t0;
+      const double label = now.label - start.label, truth = now.truth - start.truth;
+      const double angle = std::isfinite(truth) ? truth : label;  // what ends the recording
+      if (obs.tactile_fresh) {
+        r.demo.static_frames.push_back(obs.tactile.s);
+        r.demo.dynamic_frames.push_back(obs.tactile.d);
+        r.demo.label_angle.push_back(label);
+        r.demo.true_angle.push_back(truth);
+        r.demo.time.push_back(t);
+        // the first recorded frame past 180 deg ends the demonstration (it shows the whole turn)
+        if (angle >= M_PI) {
+          r.demo.time_to_180 = t;
+          return r;
+        }
+      }
+      if (t + 1e-9 >= c.max_seconds) return r;
+      if (c.stall_seconds > 0.0 && t >= window_start_time) {
+        if (window_open && angle - window_start_angle < c.stall_angle) {
+          r.stalled = true;
+          return r;
+        }
+        window_open = true;
+        window_start_angle = angle;
+        window_start_time = t + c.stall_seconds;
+      }
+    }
+    if (!more) break;
   }
-  if (!to_search.empty()) {
-    for (const auto& [o, n] : GridSearchAll(to_search, jobs, progress)) result.openings[o] = n;
-  }
+  if (!sloped) return fail("the episode ended before the slope");
+  return r;
+}
 
-  // 2. the demos, each its own rig and seed, stored by index
-  std::vector<std::optional<DpmDemonstration>> demos(c.demos);
-  std::atomic<int> done{0};
-  std::mutex progress_mutex;
-  ParallelFor(c.demos, jobs, [&](int i) {
-    const std::string& object = c.objects[i % c.objects.size()];
+DpmDemoFactory SimDemoFactory(const DpmCollectConfig& c, const std::map<std::string, int>& openings) {
+  std::vector<std::string> urdf;
+  for (const std::string& o : c.objects) urdf.push_back(ResolveObjectUrdf(o));  // unknown ids throw here
+  for (const std::string& o : c.objects)
+    if (!openings.count(o)) throw ConfigError("collect: " + o + ": no opening given");
+  return [c, urdf, openings](int i) {
+    const std::size_t k = static_cast<std::size_t>(i) % c.objects.size();
+    const std::string& object = c.objects[k];
     const uint64_t seed = DpmDemoSeed(c.seed, i);
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    SlipRigConfig rig;
-    rig.object_urdf = ResolveObjectUrdf(object);
+    SimRobotConfig robot;
+    SlipRigConfig& rig = robot.rig;
+    rig.object_urdf = urdf[k];
     rig.seed = seed;
     rig.grasp_offset = c.grasp_offset_range * u(rng);
     rig.object_tilt = c.tilt_range * u(rng);
     rig.friction_scale = 1.0 + c.friction_range * u(rng);
     rig.tactile.counts.baseline_spread = c.baseline_spread;
-    SlipProcedureConfig p;
-    p.opening_units = result.openings.at(object);
-    p.seconds = c.max_seconds;
-    p.stop_past_180 = true;
-    p.stall_seconds = c.stall_seconds;
-    p.baseline_frames = c.baseline_frames;
-    const SlipResult r = RunSlip(rig, p);
-    if (!r.failed) {
-      DpmDemonstration d;
-      d.object = object;
-      d.opening_units = p.opening_units;
-      d.seed = seed;
-      d.grasp_offset = rig.grasp_offset;
-      d.object_tilt = rig.object_tilt;
-      d.friction_scale = rig.friction_scale;
-      d.baseline_spread = c.baseline_spread;
-      d.time_to_180 = r.time_to_180;
-      d.baseline = r.baseline.s;
-      const size_t n = r.samples.size();
-      d.static_frames.reserve(n);
-      d.dynamic_frames.reserve(n);
-      for (const SlipSample& s : r.samples) {
-        d.static_frames.push_back(s.frame.s);
-        d.dynamic_frames.push_back(s.frame.d);
-        d.label_angle.push_back(s.label_angle);
-        d.true_angle.push_back(s.angle);
-        d.time.push_back(s.time);
-      }
-      demos[i] = std::move(d);
-    }
+    robot.baseline_time = c.baseline_frames / rig.tactile.frame_rate_hz;
+    robot.duration = kProcedureBudget + c.max_seconds;
+    FreeSlipConfig free;
+    free.grasp.open_units = openings.at(object);
+    free.grasp.slope = c.slope;
+    DpmDemoSetup setup;
+    auto sim = std::make_unique<SimRobot>(robot);
+    setup.labels = std::make_unique<SimLabelSource>(*sim);
+    setup.robot = std::move(sim);
+    setup.controller = std::make_unique<FreeSlipController>(free);
+    setup.info.object = object;
+    setup.info.opening_units = free.grasp.open_units;
+    setup.info.seed = seed;
+    setup.info.grasp_offset = rig.grasp_offset;
+    setup.info.object_tilt = rig.object_tilt;
+    setup.info.friction_scale = rig.friction_scale;
+    setup.info.baseline_spread = c.baseline_spread;
+    return setup;
+  };
+}
+
+DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmDemoFactory& factory,
+                                       const DpmCollectProgress& progress) {
+  if (c.demos < 1) throw ConfigError("collect: --demos must be at least 1");
+  DpmRecordConfig record;
+  record.slope = c.slope;
+  record.max_seconds = c.max_seconds;
+  record.stall_seconds = c.stall_seconds;
+  // each demo its own set-up, stored by index
+  std::vector<std::optional<DpmDemonstration>> demos(c.demos);
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  ParallelFor(c.demos, Jobs(c.jobs), [&](int i) {
+    DpmDemoSetup setup = factory(i);
+    DpmRecording r = RecordDemonstration(*setup.robot, *setup.controller, *setup.labels, record, std::move(setup.info));
+    setup.robot->Disconnect();
+    if (!r.failed) demos[i] = std::move(r.demo);
     if (progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       progress("demos", ++done, c.demos);
     }
   });
+  DpmCollectResult result;
   for (auto& d : demos) {
     if (d) {
       result.demos.push_back(std::move(*d));
@@ -166,6 +246,33 @@ DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmColle
       ++result.skipped;
     }
   }
+  return result;
+}
+
+DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmCollectProgress& progress) {
+  if (c.objects.empty()) throw ConfigError("collect: no objects given");
+  if (c.demos < 1) throw ConfigError("collect: --demos must be at least 1");
+  const int jobs = Jobs(c.jobs);
+  std::map<std::string, int> openings;
+
+  // 1. openings: given, or grid-searched with nominal settings
+  std::vector<std::string> to_search;
+  for (const std::string& o : c.objects) {
+    ResolveObjectUrdf(o);  // unknown ids throw here
+    auto it = c.openings.find(o);
+    if (it != c.openings.end()) {
+      openings[o] = it->second;
+    } else if (std::find(to_search.begin(), to_search.end(), o) == to_search.end()) {
+      to_search.push_back(o);
+    }
+  }
+  if (!to_search.empty()) {
+    for (const auto& [o, n] : GridSearchAll(to_search, jobs, progress)) openings[o] = n;
+  }
+
+  // 2. the demos on the simulated robot
+  DpmCollectResult result = CollectDemonstrations(c, SimDemoFactory(c, openings), progress);
+  result.openings = openings;
   return result;
 }
 

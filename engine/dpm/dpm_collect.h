@@ -1,16 +1,23 @@
 #pragma once
-// Collecting demonstrations on the slip rig (SPEC.md section 1, Data): each one grasps, opens by the
-// object's grid-searched amount, gives the 10 deg initial slope and records at 100 Hz until the object
-// has turned more than 180 deg. Seeded per-demo variation; parallel over demos, the result independent
-// of the number of threads.
+// Collecting demonstrations: each one runs the grasp procedure and a free slip (the free_slip
+// controller) through the control loop on a robot, and records from the slope on every tactile
+// frame with its label (the training target) until the object has turned more than 180 deg.
+// The robot is any RobotInterface: a factory makes one set-up per demonstration. In simulation
+// (CollectDemonstrations with a config only) that is SimRobot with a seeded per-demo variation and
+// the accelerometer model as labels; on hardware it is the robot and a recorded label stream.
+// Parallel over demos, the result independent of the number of threads.
 
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "engine/core/controller.h"
+#include "engine/core/robot_interface.h"
 #include "engine/dpm/dpm_demonstration.h"
 
 namespace slip {
@@ -31,7 +38,58 @@ struct DpmCollectConfig {
   double max_seconds = 8.0;                 // give up on a demo that has not passed 180 deg by then [s]
   double stall_seconds = 1.0;               // or that turned under 0.5 deg in this long: it sticks [s]
   int baseline_frames = 10;                 // open-gripper frames averaged into the baseline
+  double slope = 10.0 * M_PI / 180.0;       // the procedure's initial slope [rad]: labels start there
 };
+
+/// One label: the object's angle about the grasp axis in the grasp [rad], from any fixed zero (the
+/// recorder measures from the slope), and the true angle [rad] where it is known (NaN on hardware).
+struct DpmLabel {
+  double label = 0.0;
+  double truth = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The training target beside the tactile frames: the accelerometer model in simulation, a
+/// recorded label stream on hardware. Read once per control tick, after the robot's read.
+class DpmLabelSource {
+ public:
+  virtual ~DpmLabelSource() = default;
+  virtual DpmLabel Read(const Observation& obs) = 0;
+};
+
+/// What one demonstration runs on (from the factory).
+struct DpmDemoSetup {
+  std::unique_ptr<RobotInterface> robot;
+  std::unique_ptr<Controller> controller;   // the grasp procedure with its opening, then a free slip
+  std::unique_ptr<DpmLabelSource> labels;
+  DpmDemonstration info;                    // object, opening, seed and the varied settings (no frames)
+};
+
+/// Makes demonstration `index`'s set-up; called from worker threads (once per index).
+using DpmDemoFactory = std::function<DpmDemoSetup(int index)>;
+
+/// How a recording ends.
+struct DpmRecordConfig {
+  double slope = 10.0 * M_PI / 180.0;       // the controller's initial slope [rad]
+  double max_seconds = 8.0;                 // after the slope [s]
+  double stall_seconds = 1.0;               // > 0: end once the angle grew less than stall_angle in this
+                                            // long, from the slope's end (it sticks) [s]
+  double stall_angle = 0.5 * M_PI / 180.0;  // [rad]
+};
+
+struct DpmRecording {
+  DpmDemonstration demo;                    // the set-up's info with the frames, labels and baseline
+  bool failed = false;                      // the robot failed or the grasp procedure aborted
+  std::string failure;
+  bool stalled = false;
+};
+
+/// Records one demonstration: runs `controller` on `robot` through the control loop (connecting
+/// it); from the tick the controller reports the slope commanded (its telemetry phase) on, every
+/// fresh frame with its label, angles relative to the slip pose (the slope's value at the command
+/// minus the slope: a sticking object reads the slope, as the paper's accelerometer did), until the
+/// angle passes 180 deg (the true one where known, else the label), it stalls or max_seconds pass.
+DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, DpmLabelSource& labels,
+                                 const DpmRecordConfig& config, DpmDemonstration info = {});
 
 /// What collect reports as it goes: phase "gridsearch" or "demos", done and total in that phase.
 using DpmCollectProgress = std::function<void(const std::string& phase, int done, int total)>;
@@ -39,12 +97,22 @@ using DpmCollectProgress = std::function<void(const std::string& phase, int done
 struct DpmCollectResult {
   std::map<std::string, int> openings;      // per object [units] (grid-searched or given)
   std::vector<DpmDemonstration> demos;      // in demo order
-  int skipped = 0;                          // demos that failed physically (left out, with a warning)
+  int skipped = 0;                          // demos that failed (left out, with a warning)
 };
 
-/// The grid-searched opening of each object (in parallel over objects and openings), then the demos.
-/// Throws ConfigError for an unknown object or an object that never slips in 0..15 units.
+/// Any robot: config.demos set-ups from `factory`, recorded in parallel (config.jobs threads) with
+/// config's slope, max_seconds and stall_seconds.
+DpmCollectResult CollectDemonstrations(const DpmCollectConfig& config, const DpmDemoFactory& factory,
+                                       const DpmCollectProgress& progress = {});
+
+/// In simulation: the grid-searched opening of each object (in parallel over objects and openings),
+/// then the demos on SimRobot (SimDemoFactory). Throws ConfigError for an unknown object or an object
+/// that never slips in 0..15 units.
 DpmCollectResult CollectDemonstrations(const DpmCollectConfig& config, const DpmCollectProgress& progress = {});
+
+/// The simulated set-ups: demo i on config.objects[i % n] at its opening, seeded with DpmDemoSeed,
+/// the grasp offset, initial tilt and friction varied, the accelerometer model as labels.
+DpmDemoFactory SimDemoFactory(const DpmCollectConfig& config, const std::map<std::string, int>& openings);
 
 /// The seed of demo `index` under collect seed `seed` (splitmix64 of both).
 uint64_t DpmDemoSeed(uint64_t seed, int index);

@@ -27,7 +27,7 @@ SceneConfig SlipSceneAsExperiment(const SceneConfig& slip_scene) {
   e.duration = slip.seconds + kSlipGraspTime;
   e.sensor_file = slip.sensor_file;
   s.experiment = e;
-  s.controller = ControllerSceneConfig{"timed_stopper", {{"close_after_s", "3600"}}};
+  s.controller = ControllerSceneConfig{"free_slip", {}};
   s.slip.reset();
   return s;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // A scene being simulated for the viewer and `slipsim render`, advanced one tick at a time:
 // - experiment scenes run their Experiment, one control tick per Step;
-// - slip scenes (the paper's free slip) run as an experiment whose controller never stops the
-//   object (timed_stopper closing after the end), so the viewer can swap a stopper in;
+// - slip scenes (the paper's free slip) run as an experiment of the free_slip controller (the
+//   grasp procedure, then nothing stops the object), so the viewer can swap a stopper in;
 // - other scenes (arm, gripper, objects) step their physics, one world step per Step.
 
 #include <memory>

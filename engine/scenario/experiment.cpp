@@ -1,9 +1,7 @@
 #include "engine/scenario/experiment.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "engine/core/config_error.h"
@@ -23,7 +21,7 @@ Experiment::Experiment(const ExperimentConfig& config, const ControllerRegistry&
 Experiment::~Experiment() = default;
 
 void Experiment::Reset(uint64_t seed) {
-  // robot, then controller (its Info tells whether the oracle channel is filled), then the loop
+  // robot, then controller (its Info tells whether the oracle channel is filled), then the episode
   controller_ = registry_.Create(config_.controller, config_.params);
   // every event's parameters must be changeable at run time (checked on a throwaway instance)
   if (!config_.events.empty()) {
@@ -38,54 +36,28 @@ void Experiment::Reset(uint64_t seed) {
                             config_.controller + "' cannot change '" + key + "' while running");
     }
   }
-  target_ = config_.target;
-  next_event_ = 0;
   SimRobotConfig robot = config_.robot;
   robot.rig.seed = seed;
   robot.oracle = controller_->Info().reads_oracle;
+  episode_.reset();
   robot_ = std::make_unique<SimRobot>(robot);
-  robot_->Connect();
-  loop_ = std::make_unique<ControlLoop>(*robot_);
+  episode_ = std::make_unique<Episode>(*robot_, *controller_, config_.events, config_.target);
+  episode_->AddObserver(*this);
   record_.clear();
   record_.reserve(static_cast<std::size_t>(robot.duration * robot.tick_rate_hz) + 2);
-  angle0_ = robot_->rig().truth().angle;
-  finished_ = false;
-  failed_ = false;
   failure_.clear();
-  wall_seconds_ = 0.0;
-  const IoStatus status = loop_->Start(*controller_);
-  if (status == IoStatus::kFailed) {
-    failed_ = true;
-    failure_ = robot_->rig().world().failure();
-  }
-  finished_ = status != IoStatus::kOk;
-  Record();
+  finished_ = !episode_->Start();
+  NoteFailure();
 }
 
-void Experiment::ApplyEvents() {
-  // events due by the current time, between ticks (values were checked at Reset)
-  for (; next_event_ < config_.events.size() && config_.events[next_event_].time <= time() + 1e-9; ++next_event_) {
-    const ExperimentEvent& e = config_.events[next_event_];
-    if (e.target) {
-      target_ = *e.target;
-      controller_->SetParameter("target_deg", std::to_string(*e.target * 180.0 / M_PI));
-    }
-    for (const auto& [key, value] : e.params) controller_->SetParameter(key, value);
-  }
+void Experiment::NoteFailure() {
+  if (episode_->failed() && failure_.empty()) failure_ = episode_->failure();
 }
 
 bool Experiment::StepControl() {
   if (finished_) return false;
-  ApplyEvents();
-  const auto t0 = std::chrono::steady_clock::now();
-  const IoStatus status = loop_->Tick();
-  wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (status == IoStatus::kFailed) {
-    failed_ = true;
-    failure_ = robot_->rig().world().failure();
-  }
-  finished_ = status != IoStatus::kOk;
-  Record();
+  finished_ = !episode_->Tick();
+  NoteFailure();
   return !finished_;
 }
 
@@ -101,16 +73,21 @@ void Experiment::SwapController(const std::string& name, const ControllerParams&
   std::unique_ptr<Controller> next = registry_.Create(name, params);
   if (next->Info().reads_oracle != controller_->Info().reads_oracle)
     throw ConfigError("controller '" + name + "': swapping to or from the oracle needs a reset of the experiment");
-  loop_->SwapController(*next);
+  episode_->SwapController(*next);
   controller_ = std::move(next);
   config_.controller = name;
   config_.params = params;
 }
 
-void Experiment::Record() {
+void Experiment::Observe(const Observation& obs, const Controller& controller) {
+  // the start angle: the truth when the first observation was read
+  if (record_.empty()) angle0_ = robot_->rig().truth().angle;
+  Record(obs, controller);
+}
+
+void Experiment::Record(const Observation& obs, const Controller& controller) {
   const SlipRigTruth& truth = robot_->rig().truth();
-  const Observation& obs = loop_->observation();
-  const ControllerTelemetry& tel = controller_->Telemetry();
+  const ControllerTelemetry& tel = controller.Telemetry();
   ExperimentSample s;
   s.time = robot_->time();
   s.in_hand_angle = truth.angle - angle0_;
@@ -129,24 +106,24 @@ ExperimentMetrics Experiment::Metrics() const {
   ExperimentMetrics m;
   m.controller = config_.controller;
   m.oracle = controller_->Info().reads_oracle;
-  m.failed = failed_;
+  m.failed = episode_->failed();
   m.failure = failure_;
   m.duration = robot_->time();
-  m.ticks = loop_->ticks();
-  m.step_latency = loop_->StepLatency();
-  m.wall_seconds = wall_seconds_;
+  m.ticks = episode_->ticks();
+  m.step_latency = episode_->started() ? episode_->loop().StepLatency() : LatencySummary{};
+  m.wall_seconds = episode_->wall_seconds();
   m.stop_time = controller_->Telemetry().stop_time;
-  m.target = target_;
+  m.target = episode_->target();
   // the keep-orientation reference: the start of the controller's "hold" phase where it has one (it
   // lets the object slip to the tilt it then keeps), else the tool turning past 1 deg
   const bool has_hold = std::any_of(record_.begin(), record_.end(),
-                                    [](const ExperimentSample& s) { return std::strcmp(s.phase, "hold") == 0; });
+                                    [](const ExperimentSample& s) { return s.phase == ControllerPhase::kHold; });
   bool turning = false;
   double turn_angle = 0.0, turn_tool = 0.0;
   for (const ExperimentSample& s : record_) {
     m.max_angle = std::max(m.max_angle, s.angle);
     m.max_tool_rotation = std::max(m.max_tool_rotation, std::abs(s.tool_rotation));
-    if (!turning && (has_hold ? std::strcmp(s.phase, "hold") == 0 : std::abs(s.tool_rotation) > kTurnThreshold)) {
+    if (!turning && (has_hold ? s.phase == ControllerPhase::kHold : std::abs(s.tool_rotation) > kTurnThreshold)) {
       turning = true;
       turn_angle = s.angle;
       turn_tool = s.tool_rotation;
@@ -155,11 +132,11 @@ ExperimentMetrics Experiment::Metrics() const {
       m.max_orientation_drift = std::max(m.max_orientation_drift, std::abs(s.angle - turn_angle));
       m.orientation_turn = std::max(m.orientation_turn, std::abs(s.tool_rotation - turn_tool));
     }
-    if (m.slip_start_time < 0.0 && (std::strcmp(s.phase, "slope") == 0 || std::strcmp(s.phase, "slip") == 0))
+    if (m.slip_start_time < 0.0 && SlopeCommanded(s.phase))
       m.slip_start_time = s.time;
   }
   if (!record_.empty()) m.final_angle = record_.back().angle;
-  m.offset = m.final_angle - target_;
+  m.offset = m.final_angle - m.target;
   return m;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// A controlled experiment on the simulated robot, one control tick at a time: SimRobot + a controller
-// from the registry + the control loop + the recorder and metrics (ground truth stays here).
+// A controlled experiment on the simulated robot, one control tick at a time: an Episode of SimRobot
+// and a controller from the registry, watched by the recorder and metrics (ground truth stays here,
+// out of the controller's reach).
 //
 // Angles in records and metrics: the object's tilt about the grasp axis from its orientation at the
 // start of the episode, in the world (in-hand angle + the tool's rotation about the grasp axis), so
@@ -15,18 +16,13 @@
 
 #include "engine/core/control_loop.h"
 #include "engine/core/controller_registry.h"
+#include "engine/scenario/episode.h"
 #include "engine/sim/sim_robot.h"
 
 namespace slip {
 
-/// A change at a time of the episode (a scene's `events:`), applied between ticks.
-struct ExperimentEvent {
-  double time = 0.0;                       // [s] episode time
-  std::optional<double> target;            // [rad] new goal: the metrics' target and the controller's
-                                           // target_deg
-  std::map<std::string, std::string> params;  // controller parameters changed while running
-                                              // (Controller::SetParameter; no reset)
-};
+/// A scene's timed event; its target is also the metrics' goal from then on.
+using ExperimentEvent = EpisodeEvent;
 
 struct ExperimentConfig {
   SimRobotConfig robot;
@@ -46,7 +42,7 @@ struct ExperimentSample {
   double prediction_last = 0.0;            // [rad] its prediction at the last horizon step (NaN if none)
   std::array<double, 2> normal_force{};    // [N] per pad
   std::uint8_t gripper_position = 0;       // gPO
-  const char* phase = "";
+  ControllerPhase phase = ControllerPhase::kNone;  // the controller's, after its step
 };
 
 struct ExperimentMetrics {
@@ -72,11 +68,11 @@ struct ExperimentMetrics {
   double wall_seconds = 0.0;               // [s] wall time of the run
 };
 
-class Experiment {
+class Experiment final : private EpisodeObserver {
  public:
   /// Builds the robot and the controller (throws ConfigError on bad settings or parameters).
   Experiment(const ExperimentConfig& config, const ControllerRegistry& registry);
-  ~Experiment();
+  ~Experiment() override;
 
   /// Connects the robot and starts the loop; called by the constructor, again after Reset.
   void Reset(uint64_t seed);
@@ -96,28 +92,26 @@ class Experiment {
   /// The running controller, for its own side channels between ticks (the keyboard controller's
   /// thread-safe event queue); never for stepping it.
   Controller& controller() { return *controller_; }
-  const Observation& observation() const { return loop_->observation(); }
+  const Observation& observation() const { return episode_->observation(); }
+  const Episode& episode() const { return *episode_; }
   const std::vector<ExperimentSample>& record() const { return record_; }
   double time() const { return robot_->time(); }
   ExperimentMetrics Metrics() const;
 
  private:
-  void Record();
-  void ApplyEvents();
+  void Observe(const Observation& obs, const Controller& controller) override;  // records one tick
+  void Record(const Observation& obs, const Controller& controller);
+  void NoteFailure();
 
   ExperimentConfig config_;
   const ControllerRegistry& registry_;
   std::unique_ptr<SimRobot> robot_;
   std::unique_ptr<Controller> controller_;
-  std::unique_ptr<ControlLoop> loop_;
+  std::unique_ptr<Episode> episode_;
   std::vector<ExperimentSample> record_;
   double angle0_ = 0.0;                    // truth angle at the start [rad]
-  double target_ = 0.0;                    // [rad] current goal (events change it)
-  std::size_t next_event_ = 0;
   bool finished_ = false;
-  bool failed_ = false;
-  std::string failure_;
-  double wall_seconds_ = 0.0;
+  std::string failure_;                    // the world's reason when the episode failed
 };
 
 }  // namespace slip

@@ -26,6 +26,7 @@ ControllerParams TestParams(const std::string& name) {
       {"dpm_stopper", {{"model", "memory:random_dpm"}, {"validation_deg", "360"}, {"target_deg", "200"}}},
       {"timed_stopper", {{"close_after_s", "0.5"}}},
       {"oracle_stopper", {}},
+      {"free_slip", {{"open_units", "9"}}},
       {"keyboard", {}},
       {"hold_orientation", {{"model", "memory:random_dpm"}}},
       {"centrifugal_whip", {{"model", "memory:random_dpm"}}},
@@ -73,7 +74,7 @@ TEST(BuiltinControllersTest, EveryControllerKeepsTheContract) {
       const Command cb = b->Step(obs[i]);
       ASSERT_TRUE(Finite(ca)) << "tick " << i;
       ASSERT_TRUE(Same(ca, cb)) << "tick " << i;
-      EXPECT_NE(std::string(a->Telemetry().phase), "") << "tick " << i;
+      EXPECT_NE(a->Telemetry().phase, ControllerPhase::kNone) << "tick " << i;
     }
     EXPECT_EQ(allocations, 0) << "Step allocated";
     // a reset starts over: the same commands again

@@ -6,11 +6,13 @@
 #include <fstream>
 #include <iterator>
 
+#include "controllers/common/free_slip_controller.h"
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_dataset_file.h"
 #include "engine/dpm/dpm_model_file.h"
 #include "engine/dpm/dpm_predictor.h"
 #include "engine/dpm/dpm_training.h"
+#include "tests/support/scripted_robot.h"
 #include "tests/support/temp_dir.h"
 
 namespace slip {
@@ -66,6 +68,81 @@ TEST(DpmCollect, DemonstrationsDoNotDependOnTheThreadCount) {
     EXPECT_NEAR(base / kFrameTaxels, 1000.0, 10.0);
     EXPECT_GT(loaded, base);
   }
+}
+
+// a recorded label stream, as on hardware: an in-hand angle from its own zero, no truth
+class ScriptedLabels final : public DpmLabelSource {
+ public:
+  DpmLabel Read(const Observation& obs) override {
+    const double slip = std::max(0.0, obs.time - 1.5);
+    return {0.3 + 2.0 * slip * slip};
+  }
+};
+
+// a 2F-85 that holds the object from 0.1 s (gPO 200), pads pressed, the wrist at the slope from 1.1 s
+std::vector<Observation> GraspScript(int ticks) {
+  return testing_support::MakeScript(ticks, 100.0, [](int, Observation& o) {
+    const bool grasped = o.time >= 0.1;
+    o.gripper.g_act = 1;
+    o.gripper.g_gto = 1;
+    o.gripper.g_obj = grasped ? 2 : 0;
+    o.gripper.g_po = grasped ? 200 : 3;
+    if (grasped) o.tactile.s.fill(1100);
+    o.tool_rotation = o.time >= 1.1 ? 10.0 * M_PI / 180.0 : 0.0;
+  });
+}
+
+TEST(DpmCollect, RecordsADemonstrationFromAScriptedRobotAndALabelStream) {
+  testing_support::ScriptedRobot robot(GraspScript(600));
+  FreeSlipConfig procedure;
+  procedure.grasp.open_units = 9;
+  FreeSlipController controller(procedure);
+  ScriptedLabels labels;
+  DpmDemonstration info;
+  info.object = "scripted";
+  const DpmRecording r = RecordDemonstration(robot, controller, labels, DpmRecordConfig{}, info);
+  ASSERT_FALSE(r.failed) << r.failure;
+  // the procedure reached the robot as register writes and the slope
+  const std::vector<Command>& sent = robot.commands();
+  ASSERT_FALSE(sent.empty());
+  EXPECT_TRUE(sent[0].gripper_write);
+  EXPECT_EQ(sent[0].gripper_position, 255);
+  bool opened = false, sloped = false;
+  for (const Command& c : sent) {
+    opened = opened || (c.gripper_write && c.gripper_position == 200 - 9 && c.gripper_speed == 0);
+    sloped = sloped || (c.arm_mode == ArmMode::kToolRotation && std::abs(c.tool_rotation - 10.0 * M_PI / 180.0) < 1e-12);
+  }
+  EXPECT_TRUE(opened);
+  EXPECT_TRUE(sloped);
+  // recorded from the slope: 100 Hz frames, labels from the slip pose (a still object reads the 10 deg
+  // slope), until the label passes 180 deg; no truth on this robot
+  const DpmDemonstration& d = r.demo;
+  EXPECT_EQ(d.object, "scripted");
+  ASSERT_GT(d.frames(), 20);
+  EXPECT_NEAR(d.time[0], 0.01, 1e-9);
+  EXPECT_NEAR(d.time[1] - d.time[0], 0.01, 1e-9);
+  EXPECT_NEAR(d.label_angle[0], 10.0 * M_PI / 180.0, 1e-12);
+  EXPECT_GE(d.label_angle.back(), M_PI);
+  EXPECT_LT(d.label_angle[d.frames() - 2], M_PI);
+  EXPECT_NEAR(d.time_to_180, d.time.back(), 1e-12);
+  EXPECT_TRUE(std::isnan(d.true_angle.back()));
+  EXPECT_EQ(d.static_frames.back()[0], 1100);
+  EXPECT_EQ(d.baseline[0], 1000);
+}
+
+TEST(DpmCollect, ARobotFailureOrAnAbortedProcedureIsAFailedRecording) {
+  testing_support::ScriptedRobot robot(GraspScript(600));
+  robot.FailAtRead(50, "scripted link lost");
+  FreeSlipController controller(FreeSlipConfig{});
+  ScriptedLabels labels;
+  const DpmRecording lost = RecordDemonstration(robot, controller, labels, DpmRecordConfig{});
+  EXPECT_TRUE(lost.failed);
+  EXPECT_EQ(lost.failure, "scripted link lost");
+  // the gripper never reports the object: the procedure aborts after its grasp timeout
+  testing_support::ScriptedRobot empty(testing_support::MakeScript(600));
+  const DpmRecording aborted = RecordDemonstration(empty, controller, labels, DpmRecordConfig{});
+  EXPECT_TRUE(aborted.failed);
+  EXPECT_TRUE(aborted.demo.time.empty());
 }
 
 TEST(DpmCollect, UnknownObjectIsAConfigError) {

@@ -26,7 +26,7 @@ TEST(ScenePlayer, SlipSceneRunsAsAnExperimentThatNeverStops) {
   EXPECT_EQ(e.experiment->object_urdf, slip.slip->object_urdf);
   EXPECT_EQ(e.experiment->open_units, slip.slip->opening_units);
   EXPECT_DOUBLE_EQ(e.experiment->slope, slip.slip->slope);
-  EXPECT_EQ(e.controller->name, "timed_stopper");
+  EXPECT_EQ(e.controller->name, "free_slip");
 
   ScenePlayer player(slip);
   EXPECT_TRUE(player.free_slip());

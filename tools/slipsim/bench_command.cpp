@@ -71,7 +71,7 @@ nlohmann::json RunCase(const BenchCase& b, const BenchOptions& o) {
   j["physics_share"] = m.wall_seconds > 0.0 ? std::max(0.0, 1.0 - controller_seconds / m.wall_seconds) : 0.0;
   nlohmann::json r = ExperimentMetricsJson(m);
   r["orientation_turn_deg"] = m.orientation_turn * kRadToDeg;
-  r["final_phase"] = e.record().empty() ? "" : e.record().back().phase;
+  r["final_phase"] = e.record().empty() ? "" : ControllerPhaseName(e.record().back().phase);
   j["results"] = r;
   return j;
 }

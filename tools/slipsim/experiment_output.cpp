@@ -75,7 +75,7 @@ void WriteExperimentCsv(const std::string& file, const Experiment& e) {
   for (const ExperimentSample& s : e.record())
     out << fmt::format("{:.3f},{},{},{},{},{},{:.4f},{:.4f},{},{},{}\n", s.time, deg(s.angle), deg(s.in_hand_angle),
                        deg(s.tool_rotation), deg(s.estimate), deg(s.prediction_last), s.normal_force[0],
-                       s.normal_force[1], static_cast<int>(s.gripper_position), s.phase, oracle);
+                       s.normal_force[1], static_cast<int>(s.gripper_position), ControllerPhaseName(s.phase), oracle);
 }
 
 }  // namespace slip::cli

@@ -41,7 +41,7 @@ std::string Caption(const ScenePlayer& player) {
     text += fmt::format("  angle {:6.1f} deg", s.angle * kRadToDeg);
     if (!player.free_slip())
       text += fmt::format("  target {:.0f} deg  {}", player.experiment_config()->target * kRadToDeg, e->config().controller);
-    text += fmt::format("  [{}]", s.phase);
+    text += fmt::format("  [{}]", ControllerPhaseName(s.phase));
   }
   return text;
 }
@@ -117,8 +117,7 @@ void Render(const RenderOptions& o) {
     // the strip starts when the wrist starts its initial slope (phase "slope", or "slip" for
     // controllers without a slope phase)
     if (const Experiment* e = player.experiment(); e && slope_time < 0.0 && !e->record().empty()) {
-      const std::string phase = e->record().back().phase;
-      if (phase == "slope" || phase == "slip") slope_time = player.time();
+      if (SlopeCommanded(e->record().back().phase)) slope_time = player.time();
     }
     if (player.time() + 1e-9 >= next_frame) {
       grab();

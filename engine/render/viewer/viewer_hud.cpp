@@ -102,7 +102,7 @@ void SimulationPanel(ViewerState& s) {
     ImGui::Separator();
     const Observation& obs = e->observation();
     const ControllerTelemetry& tel = e->controller().Telemetry();
-    ImGui::Text("%s  phase %s", e->config().controller.c_str(), tel.phase);
+    ImGui::Text("%s  phase %s", e->config().controller.c_str(), ControllerPhaseName(tel.phase));
     ImGui::Text("gripper gPO %d  gOBJ %d   tool rotation %.1f deg", obs.gripper.g_po, obs.gripper.g_obj,
                 obs.tool_rotation * kDeg);
     const SlipRigTruth& truth = e->rig().truth();

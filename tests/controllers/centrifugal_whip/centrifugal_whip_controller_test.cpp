@@ -36,7 +36,7 @@ TEST(CentrifugalWhipTest, TheSwingTurnsTheObjectWithoutTurningTheWrist) {
   EXPECT_LT(m.max_tool_rotation, 0.1 * kDeg);           // no rotation about the grasp axis
   EXPECT_LE(max_speed, M_PI + 1e-9);                    // within the UR5's 180 deg/s
   EXPECT_GT(max_speed, 30.0 * kDeg);                    // and it did swing
-  EXPECT_STREQ(e.record().back().phase, "stopped");     // the estimate reached the target: closed
+  EXPECT_EQ(e.record().back().phase, ControllerPhase::kStopped);     // the estimate reached the target: closed
   EXPECT_GT(m.final_angle, 45.0 * kDeg);                // turned by the motion, then held
   EXPECT_LT(m.final_angle, 120.0 * kDeg);
 }

@@ -94,7 +94,7 @@ TEST(GraspProcedureTest, InvalidFramesRestartTheStreakAndTimeOut) {
     EXPECT_NE(c.arm_mode, ArmMode::kToolRotation);
   }
   EXPECT_EQ(g.phase(), GraspPhase::kAborted);
-  EXPECT_STREQ(g.phase_name(), "aborted");
+  EXPECT_EQ(g.telemetry_phase(), ControllerPhase::kAborted);
 }
 
 TEST(GraspProcedureTest, AbortsWhenNothingIsGrasped) {

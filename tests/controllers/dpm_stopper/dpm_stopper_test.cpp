@@ -52,7 +52,7 @@ TEST(DpmStopperTest, ClosesWhenThePredictionAtTheLookaheadReachesTheTarget) {
   EXPECT_NEAR(at80.Telemetry().estimate, 0.5, 1e-5);
   DpmStopper at90(RampModel(), Config(90.0, 19));
   EXPECT_EQ(RunUntilStop(at90, obs), -1);
-  EXPECT_STREQ(at90.Telemetry().phase, "slip");
+  EXPECT_EQ(at90.Telemetry().phase, ControllerPhase::kSlip);
   // a smaller lookahead sees a smaller angle: v[10] = 1.0 rad (57 deg) < 80 deg
   DpmStopper l10(RampModel(), Config(80.0, 10));
   EXPECT_EQ(RunUntilStop(l10, obs), -1);

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 
 #include "controllers/builtin_controllers.h"
 #include "engine/scenario/experiment.h"
@@ -28,7 +27,7 @@ TEST(HoldOrientationTest, KeepsTheWorldOrientationWhileTheWristTurnsNinetyDegree
   ASSERT_FALSE(m.failed) << m.failure;
   EXPECT_GE(m.orientation_turn, 90.0 * kDeg);           // the wrist turned at least 90 deg while holding
   EXPECT_LT(m.max_orientation_drift, 10.0 * kDeg);      // the object stayed within 10 deg in the world
-  EXPECT_STREQ(e.record().back().phase, "done");
+  EXPECT_EQ(e.record().back().phase, ControllerPhase::kDone);
   // the object slipped in the grasp by about the wrist's turn (that is how it stayed put)
   EXPECT_GT(e.record().back().in_hand_angle, 80.0 * kDeg);
 }
@@ -47,10 +46,10 @@ class SyntheticRun {
     controller_->Reset(RobotDescription{}, obs_);
   }
   // ticks until the controller reports `phase` (the object at `in_hand`, the tool as commanded)
-  bool RunUntil(const char* phase, double in_hand, int max_ticks = 1000) {
+  bool RunUntil(ControllerPhase phase, double in_hand, int max_ticks = 1000) {
     for (int i = 0; i < max_ticks; ++i) {
       Tick(in_hand);
-      if (std::strcmp(controller_->Telemetry().phase, phase) == 0) return true;
+      if (controller_->Telemetry().phase == phase) return true;
     }
     return false;
   }
@@ -71,11 +70,11 @@ class SyntheticRun {
 
 TEST(HoldOrientationTest, TightensWhenTheObjectFallsAheadAndLoosensWhenDragged) {
   SyntheticRun run;
-  ASSERT_TRUE(run.RunUntil("approach", 0.0));
+  ASSERT_TRUE(run.RunUntil(ControllerPhase::kApproach, 0.0));
   EXPECT_NEAR(run.obs_.tool_rotation, 10.0 * kDeg, 1e-12);  // the initial slope
-  ASSERT_TRUE(run.RunUntil("catch", 25.0 * kDeg));           // world tilt 35 deg >= 30 deg
+  ASSERT_TRUE(run.RunUntil(ControllerPhase::kCatch, 25.0 * kDeg));           // world tilt 35 deg >= 30 deg
   EXPECT_EQ(run.position_, 145 + 3);                          // caught 3 units tighter than the opening
-  ASSERT_TRUE(run.RunUntil("hold", 20.0 * kDeg));             // settles at a world tilt of 30 deg
+  ASSERT_TRUE(run.RunUntil(ControllerPhase::kHold, 20.0 * kDeg));             // settles at a world tilt of 30 deg
   EXPECT_NEAR(run.controller_->Telemetry().target, 30.0 * kDeg, 1e-9);
   // hold: the wrist turns back (negative); the object keeps its world tilt when in-hand = 30 - tool
   for (int i = 0; i < 20; ++i) run.Tick(30.0 * kDeg - run.obs_.tool_rotation);

@@ -26,7 +26,7 @@ TEST(TimedStopperTest, ClosesAFixedTimeAfterTheSlope) {
   ASSERT_GT(stop, 0);
   EXPECT_NEAR(obs[stop].time - s.procedure().slope_time(), 1.25, 1e-9);
   EXPECT_TRUE(std::isnan(s.Telemetry().estimate));
-  EXPECT_STREQ(s.Telemetry().phase, "stopped");
+  EXPECT_EQ(s.Telemetry().phase, ControllerPhase::kStopped);
 }
 
 TEST(TimedStopperTest, FactoryAndRunTimeParameter) {
