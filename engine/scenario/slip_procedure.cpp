@@ -68,8 +68,6 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
       // the slope was commanded on the previous observation
       sloped = true;
       r.validated = true;
-      r.grasp_position = procedure.grasp_position();
-      if (!p.grip_force) r.commanded_position = procedure.open_position();
       r.force_at_slope = previous_force;
       t0 = procedure.slope_time();
       start_angle = previous_angle - p.slope;
@@ -108,6 +106,8 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
     }
     if (!more) break;
   }
+  r.grasp_position = procedure.grasp_position();
+  if (!p.grip_force) r.commanded_position = procedure.open_position();
   return r;
 }
 

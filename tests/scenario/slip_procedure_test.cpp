@@ -66,11 +66,12 @@ TEST(SlipProcedureTest, AStickingObjectEndsTheRunEarlyASlippingOneDoesNot) {
 
 TEST(SlipProcedureTest, SameSeedSameSlipOtherSeedOtherNoise) {
   SlipProcedureConfig p;
-  p.opening_units = 12;
+  p.opening_units = 9;
   p.seconds = 1.0;
   const SlipResult a = RunSlip(TrainB(5), p);
   const SlipResult b = RunSlip(TrainB(5), p);
   const SlipResult c = RunSlip(TrainB(6), p);
+  ASSERT_EQ(a.samples.size(), 100u);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (size_t i = 0; i < a.samples.size(); ++i) {
     ASSERT_EQ(a.samples[i].angle, b.samples[i].angle);
@@ -81,6 +82,18 @@ TEST(SlipProcedureTest, SameSeedSameSlipOtherSeedOtherNoise) {
   for (size_t i = 0; i < std::min(a.samples.size(), c.samples.size()); ++i)
     differs = differs || a.samples[i].frame.s != c.samples[i].frame.s;
   EXPECT_TRUE(differs);
+}
+
+TEST(SlipProcedureTest, AnOpeningThatLosesThePadsIsNotValidatedAndNeverSloped) {
+  // 12 units open lets Training B's pads lose touch: the procedure aborts, as it would on a robot
+  SlipProcedureConfig p;
+  p.opening_units = 12;
+  p.seconds = 1.0;
+  const SlipResult r = RunSlip(TrainB(), p);
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_FALSE(r.validated);
+  EXPECT_TRUE(r.samples.empty());
+  EXPECT_EQ(r.commanded_position, r.grasp_position - 12);
 }
 
 TEST(SlipProcedureTest, GridSearchFindsTheTrainingObjectsOpening) {
