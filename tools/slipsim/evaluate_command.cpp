@@ -117,6 +117,7 @@ nlohmann::json StatsJson(const StopStats& s) {
 }
 
 void Evaluate(const Options& opt) {
+  if (opt.trials < 1) throw ConfigError("--trials: at least 1");
   StopEvaluationConfig config;
   config.controllers = Controllers(opt);
   config.objects = SelectObjects(opt.objects);
