@@ -50,7 +50,7 @@ SlipResult RunSlip(const SlipRigConfig& rig_config, const SlipProcedureConfig& p
   std::array<double, 2> previous_force = robot.rig().truth().normal_force;
   // stall check: the angle at the start of the current window; the first window starts once the
   // wrist has turned the slope (plus two UR cycles)
-  const double slope_time = std::abs(p.slope) / rig.description().tool_rotation_rate + 0.02;
+  const double slope_time = std::abs(p.slope) / robot.rig().description().tool_rotation_rate + 0.02;
   double window_start_time = slope_time, window_start_angle = 0.0;
   bool window_open = false;
   for (;;) {
