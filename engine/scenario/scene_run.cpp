@@ -6,6 +6,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/sim/model_assembly.h"
+#include "engine/sim/object_defaults.h"
 #include "engine/sim/urdf_loader.h"
 
 namespace slip {
@@ -74,7 +75,7 @@ SceneRun::SceneRun(const SceneConfig& config) : config_(config) {
     double opening_per_finger = 0.0;  // finger joint value at first contact [m]
     for (const ObjectConfig& o : config_.objects) {
       if (!o.in_grasp) continue;
-      const auto model = LoadUrdf(o.urdf);
+      const auto model = LoadObjectUrdf(o.urdf);
       if (!model->object || !(model->object->surface_radius > 0.0))
         ThrowConfigError({o.urdf, 0, "", ""}, "in_grasp needs object.surface_radius_mm in the contact sidecar",
                          "see assets/README.md");
@@ -93,7 +94,7 @@ SceneRun::SceneRun(const SceneConfig& config) : config_(config) {
   }
 
   for (const ObjectConfig& o : config_.objects) {
-    const auto model = LoadUrdf(o.urdf);
+    const auto model = o.in_grasp ? LoadObjectUrdf(o.urdf) : LoadUrdf(o.urdf);
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.translation() = o.xyz;
     const int body = world_->AddModel(model, X);

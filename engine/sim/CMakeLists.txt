@@ -7,6 +7,7 @@ add_library(slip_sim
   grasp_angle_sensor.cpp
   mesh_loader.cpp
   model_assembly.cpp
+  object_defaults.cpp
   pad_compliance.cpp
   package_path.cpp
   rigid_body_groups.cpp
@@ -19,4 +20,4 @@ add_library(slip_sim
 )
 target_link_libraries(slip_sim
   PUBLIC slip_core slip_tactile Eigen3::Eigen
-  PRIVATE slip_config slip_bullet PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp spdlog::spdlog)
+  PRIVATE slip_config slip_bullet PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp spdlog::spdlog fmt::fmt)

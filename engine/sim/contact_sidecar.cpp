@@ -13,6 +13,13 @@ namespace slip {
 namespace {
 
 constexpr const char* kFormat = "slipsim-contact-1";
+constexpr double kDegToRad = M_PI / 180.0;
+
+std::set<std::string> KeysOf(const YAML::Node& map) {
+  std::set<std::string> keys;
+  for (const auto& kv : map) keys.insert(kv.first.Scalar());
+  return keys;
+}
 
 ContactMaterial ReadMaterial(const YamlReader& r, const std::string& link, const YAML::Node& n) {
   r.CheckMap(n, link,
@@ -33,10 +40,18 @@ ContactMaterial ReadMaterial(const YamlReader& r, const std::string& link, const
   return m;
 }
 
+std::array<double, 3> ReadTriple(const YamlReader& r, const YAML::Node& n, const std::string& key, double scale) {
+  const std::vector<double> v = r.Numbers(n, key, 3, Range{}, "[0, 0, -30]");
+  return {v[0] * scale, v[1] * scale, v[2] * scale};
+}
+
 ObjectInfo ReadObject(const YamlReader& r, const YAML::Node& n) {
   r.CheckMap(n, "object",
-                    {"id", "description", "paper_object", "mass_kg", "surface_radius_mm",
-                     "deformable", "grasp_frame", "com_distance_mm"});
+                    {"id", "description", "paper_object", "mass_kg", "surface_radius_mm", "deformable",
+                     "grasp_frame", "grasp_xyz_mm", "grasp_rpy_deg", "com_distance_mm", "material"});
+  if (n["grasp_frame"] && (n["grasp_xyz_mm"] || n["grasp_rpy_deg"]))
+    r.Fail(n["grasp_frame"], "grasp_frame", "given together with grasp_xyz_mm / grasp_rpy_deg",
+           "name a grasp link of the URDF or give the grasp pose in the body link, not both");
   ObjectInfo o;
   o.id = r.Text(n, "id", "");
   o.description = r.Text(n, "description", "");
@@ -45,11 +60,22 @@ ObjectInfo ReadObject(const YamlReader& r, const YAML::Node& n) {
   o.surface_radius = r.Number(n, "surface_radius_mm", 0.0, kNonNegative) * 1e-3;
   o.deformable = r.Bool(n, "deformable", false);
   o.grasp_frame = r.Text(n, "grasp_frame", o.grasp_frame);
+  if (n["grasp_xyz_mm"]) o.grasp_xyz = ReadTriple(r, n["grasp_xyz_mm"], "grasp_xyz_mm", 1e-3);
+  if (n["grasp_rpy_deg"]) o.grasp_rpy = ReadTriple(r, n["grasp_rpy_deg"], "grasp_rpy_deg", kDegToRad);
   o.com_distance = r.Number(n, "com_distance_mm", 0.0, kNonNegative) * 1e-3;
+  o.material = r.Text(n, "material", "");
   return o;
 }
 
 }  // namespace
+
+const std::vector<std::string>& SidecarMaterialKeys() {
+  static const std::vector<std::string> kKeys = {
+      "lateral_friction",          "spinning_friction_m",       "rolling_friction_m",
+      "restitution",               "contact_stiffness_n_per_m", "contact_damping_n_s_per_m",
+      "patch_length_mm",           "patch_width_mm",            "deformable"};
+  return kKeys;
+}
 
 std::string ContactSidecarPath(const std::string& urdf_file) {
   std::filesystem::path p(urdf_file);
@@ -68,9 +94,15 @@ ContactSidecar LoadContactSidecar(const std::string& file) {
   ContactSidecar out;
   if (const YAML::Node links = root["links"]) {
     if (!links.IsMap()) r.Fail(links, "links", "expected a map", "link name -> material");
-    for (const auto& kv : links) out.links[kv.first.Scalar()] = ReadMaterial(r, kv.first.Scalar(), kv.second);
+    for (const auto& kv : links) {
+      out.links[kv.first.Scalar()] = ReadMaterial(r, kv.first.Scalar(), kv.second);
+      out.link_keys[kv.first.Scalar()] = KeysOf(kv.second);
+    }
   }
-  if (const YAML::Node object = root["object"]) out.object = ReadObject(r, object);
+  if (const YAML::Node object = root["object"]) {
+    out.object = ReadObject(r, object);
+    out.object_keys = KeysOf(object);
+  }
   return out;
 }
 

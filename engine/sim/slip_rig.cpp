@@ -5,6 +5,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/core/pivot_model.h"
+#include "engine/sim/object_defaults.h"
 #include "engine/sim/rigid_body_groups.h"
 #include "engine/sim/urdf_loader.h"
 #include "slip_build_info.h"
@@ -109,7 +110,7 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   for (int p = 0; p < 2; ++p) finger_groups_[p] = world_->LinkGroupRoot(gripper_body_, pad_links_[p]);
 
   // object: torsional friction of its patch, placed upright with its grasp frame between the pads
-  const auto object = LoadUrdf(config_.object_urdf);
+  const auto object = LoadObjectUrdf(config_.object_urdf);
   if (!object->object)
     ThrowConfigError({ContactSidecarPath(config_.object_urdf), 0, "key", "object"},
                      "the object needs an object block naming its grasp_frame",
@@ -172,8 +173,10 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   }
   if (gap < 0.0)
     ThrowConfigError({config_.object_urdf, 0, "", ""},
-                     "the object is wider than the gripper opens (" + std::to_string(0.085 - 2.0 * gap) + " m)",
-                     "grasp it where it is at most 85 mm wide");
+                     "the object is " + std::to_string(static_cast<int>(std::lround((2.0 * finger_upper_ - 2.0 * gap) * 1e3))) +
+                         " mm wide at its grasp frame, more than the gripper's " +
+                         std::to_string(static_cast<int>(std::lround(2.0 * finger_upper_ * 1e3))) + " mm stroke",
+                     "grasp it where it is narrower");
   const double q_finger = std::min(finger_upper_, gap);
   for (size_t k = 0; k < movable.size(); ++k) {
     const JointModel& j = gripper_model->joints[movable[k]];

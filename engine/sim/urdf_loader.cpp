@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -43,6 +44,36 @@ bool ParseDouble(const char* text, double& out) {
   return !ss.fail() && (ss >> std::ws).eof();
 }
 
+// attributes that hold names or paths, never numbers
+bool IsTextAttribute(const std::string& name) {
+  static const std::vector<std::string> kText = {"name", "filename", "link", "joint", "type", "version", "xmlns"};
+  return std::find(kText.begin(), kText.end(), name) != kText.end();
+}
+
+// a NaN or infinity in any numeric attribute, named with its element and the enclosing link or
+// joint (urdfdom would read it and fail later with a misleading message, or not at all)
+void CheckFiniteNumbers(const TiXmlElement* e, const std::string& owner_kind, const std::string& owner,
+                        const std::string& file) {
+  for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    if (IsTextAttribute(a->Name())) continue;
+    std::istringstream tokens(a->Value());
+    for (std::string token; tokens >> token;) {
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0' || std::isfinite(v)) continue;
+      ThrowConfigError({file, e->Row(), owner_kind, owner},
+                       std::string("attribute '") + a->Name() + "' of <" + e->ValueStr() + "> is '" + a->Value() +
+                           "': not a finite number",
+                       "every number in a URDF must be finite (SI units: m, rad, kg, kg m^2)");
+    }
+  }
+  for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const bool owns = c->ValueStr() == "link" || c->ValueStr() == "joint";
+    const char* name = c->Attribute("name");
+    CheckFiniteNumbers(c, owns ? c->ValueStr() : owner_kind, owns ? (name ? name : "") : owner, file);
+  }
+}
+
 // checks what urdfdom would reject (or silently accept) with a line number and a hint
 XmlIndex CheckXml(const std::string& xml, const std::string& file) {
   TiXmlDocument doc;
@@ -55,6 +86,7 @@ XmlIndex CheckXml(const std::string& xml, const std::string& file) {
     ThrowConfigError({file, robot ? robot->Row() : 0, "", ""}, "no <robot> root element",
                      "a URDF starts with <robot name=\"...\">");
 
+  CheckFiniteNumbers(robot, "", "", file);
   XmlIndex index;
   for (const TiXmlElement* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
     const char* name = e->Attribute("name");
@@ -345,10 +377,10 @@ void CheckPhysics(const RobotModel& m, const XmlIndex& index, const std::string&
                      "free body without mass", "a single-body object needs an <inertial> with mass > 0");
 }
 
-void ApplySidecar(RobotModel& m, const std::string& urdf_file) {
+std::optional<ContactSidecar> ApplySidecar(RobotModel& m, const std::string& urdf_file) {
   const std::string sidecar_file = ContactSidecarPath(urdf_file);
   std::error_code ec;
-  if (!std::filesystem::exists(sidecar_file, ec)) return;
+  if (!std::filesystem::exists(sidecar_file, ec)) return std::nullopt;
   ContactSidecar sidecar = LoadContactSidecar(sidecar_file);
   for (const auto& [link_name, material] : sidecar.links) {
     const int l = m.FindLink(link_name);
@@ -358,10 +390,10 @@ void ApplySidecar(RobotModel& m, const std::string& urdf_file) {
     m.links[l].material = material;
   }
   if (sidecar.object) {
-    if (m.FindLink(sidecar.object->grasp_frame) < 0)
+    if (sidecar.object_keys.count("grasp_frame") && m.FindLink(sidecar.object->grasp_frame) < 0)
       ThrowConfigError({sidecar_file, 0, "key", "grasp_frame"},
                        "grasp frame '" + sidecar.object->grasp_frame + "' is not a link of " + urdf_file,
-                       "add a massless link fixed to the body");
+                       "add a massless link fixed to the body, or give grasp_xyz_mm / grasp_rpy_deg instead");
     m.object = sidecar.object;
     // a graspable object's torsional friction comes from its contact patch (uniform pressure over
     // the rectangle): Bullet combines spinning friction as s_obj * mu_pad + s_pad * mu_obj, and
@@ -372,6 +404,7 @@ void ApplySidecar(RobotModel& m, const std::string& urdf_file) {
         mat.spinning_friction = mat.lateral_friction * RectangleMeanRadius(mat.patch_width, mat.patch_length);
     }
   }
+  return sidecar;
 }
 
 std::mutex& ConsoleMutex() {
@@ -399,7 +432,9 @@ std::shared_ptr<const RobotModel> LoadUrdfString(const std::string& xml, const s
                      "fix the element it names");
   auto model = Convert(*parsed, index, file, options);
   CheckPhysics(*model, index, file);
-  if (options.load_contact_sidecar) ApplySidecar(*model, file);
+  std::optional<ContactSidecar> sidecar;
+  if (options.load_contact_sidecar) sidecar = ApplySidecar(*model, file);
+  if (options.complete_object) CompleteObject(*model, sidecar ? &*sidecar : nullptr, *options.complete_object);
   return model;
 }
 

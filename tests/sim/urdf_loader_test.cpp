@@ -164,6 +164,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "to the URDF's folder"},
         BadCase{"duplicate_link", OneLink(kLinkA + kLinkA),
                 "FILE:3: link 'a': duplicate link name: link names must be unique"},
+        BadCase{"nan_in_an_inertial_origin",
+                OneLink("<link name=\"b\">" + Inertial(1.0, "nan 0 0", 0.1, 0.1, 0.1) + "</link>"),
+                "FILE:2: link 'b': attribute 'xyz' of <origin> is 'nan 0 0': not a finite number: every number in a "
+                "URDF must be finite (SI units: m, rad, kg, kg m^2)"},
+        BadCase{"infinite_box_size",
+                OneLink(kLinkA + "<link name=\"b\">" + Inertial(1.0, "0 0 0", 0.1, 0.1, 0.1) +
+                        "\n<collision><geometry><box size=\"0.1 inf 0.1\"/></geometry></collision></link>"),
+                "FILE:4: link 'b': attribute 'size' of <box> is '0.1 inf 0.1': not a finite number: every number in a "
+                "URDF must be finite (SI units: m, rad, kg, kg m^2)"},
+        BadCase{"overflowing_joint_limit", OneLink(kLinkA + kLinkB + Joint("revolute", "<limit lower=\"-1\" upper=\"1e999\"/>")),
+                "FILE:4: joint 'j': attribute 'upper' of <limit> is '1e999': not a finite number: every number in a "
+                "URDF must be finite (SI units: m, rad, kg, kg m^2)"},
         BadCase{"free_body_without_mass", OneLink(kLinkA),
                 "FILE:2: link 'a': free body without mass: a single-body object needs an <inertial> with mass "
                 "> 0"}),

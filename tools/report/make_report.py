@@ -48,7 +48,7 @@ def section_models(page, results):
     page.heading("Robot and objects")
     ur5 = load(os.path.join(results, "ur5_inspect.json"))
     page.paragraph(f"UR5: {ur5['dof']} joints simulated as a {ur5['simulated_as']}, moving mass "
-                   f"{ur5['moving_mass_kg']:.3f} kg (the SPEC's link masses), total {ur5['total_mass_kg']:.3f} kg.")
+                   f"{ur5['moving_mass_kg']:.3f} kg (the UR5's published link masses), total {ur5['total_mass_kg']:.3f} kg.")
     objects = {o["id"]: o for o in load(os.path.join(results, "objects.json"))}
     rows = []
     times = []
@@ -67,7 +67,7 @@ def section_models(page, results):
                 "opening [units]", "t 90 deg [s]", "t 180 deg [s]"], rows)
     if times:
         mean = sum(times) / len(times)
-        page.paragraph(f"Grid search (SPEC: the smallest opening of 0..15 units at which the object slips past "
+        page.paragraph(f"Grid search (the paper's procedure: the smallest opening of 0..15 units at which the object slips past "
                        f"90 deg within 7 s). Training objects' mean time to 180 deg: <b>{mean:.2f} s</b> "
                        f"(paper: about {PAPER['rotation_time_s']:.0f} s).")
 

@@ -80,7 +80,7 @@ def _analysis(page, results):
     page.table(["target [deg]", "windows", "sigma step 19 [deg]", "paper sigma [deg]", "step-19 MAE [deg]",
                 "all-step IQR [deg]", "all-step 5..95 % [deg]", "in 95 % MC interval"], rows)
     coverage = 100 * a["coverage95"]
-    page.table(["requirement (issue 4)", "measured", "verdict"], [
+    page.table(["target", "measured", "verdict"], [
         ["step-19 MAE <= 3 deg for targets 60..100 deg",
          ", ".join(fmt(t["step19"]["mae_deg"]) for t in a["per_target"] if 60 <= t["target_deg"] <= 100),
          verdict(ok_mae)],

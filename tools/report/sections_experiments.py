@@ -86,7 +86,7 @@ def _stopping(page, results, figures):
     page.table(["controller", "objects with mean |offset| <= 8 deg", "<= 5 deg"], summary)
     dpm = next((m for m in s["summary"] if m["controller"] == "dpm_stopper"), None)
     if dpm:
-        page.table(["requirement (issue 5)", "measured", "verdict"], [
+        page.table(["target", "measured", "verdict"], [
             ["mean |offset| <= 8 deg for at least 6 of 8 objects (the paper)",
              f"{dpm['objects_mean_abs_offset_le_8_deg']} of {dpm['objects']}",
              verdict(dpm["objects_mean_abs_offset_le_8_deg"] >= 6)],
@@ -179,7 +179,7 @@ def _dynamic(page, results, figures):
             page.figure(out, f"{r['scene']}: the object's world tilt, the tool's rotation and the DPM estimate.")
     page.table(["scene", "controller", "final angle [deg]", "target [deg]", "offset [deg]", "max tool rotation [deg]",
                 "max orientation drift [deg]", "real-time factor"], rows)
-    page.table(["requirement (issue 5)", "measured", "verdict"], checks)
+    page.table(["target", "measured", "verdict"], checks)
 
 
 def _bench(page, results):

@@ -15,7 +15,7 @@
 #include "engine/dpm/dpm_dataset_file.h"
 #include "engine/dpm/dpm_predictor.h"
 #include "engine/dpm/dpm_training.h"
-#include "tools/slipsim/dpm_progress_bar.h"
+#include "tools/slipsim/progress_line.h"
 #include "slip_build_info.h"
 
 namespace slip::cli {
@@ -167,7 +167,7 @@ void RunAnalyze(const AnalyzeOptions& o) {
   DpmAnalysisConfig c;
   c.passes = o.passes;
   c.seed = o.seed;
-  ProgressBar bar(!o.quiet);
+  ProgressLine bar(!o.quiet);
   const DpmAnalysis a = AnalyzeDpm(*model, ds, windows, c, [&](int done, int total) { bar.Update("analyze", done, total); });
   bar.Finish();
   Json j{{"model", o.model}, {"data", o.data}, {"split", o.split}};

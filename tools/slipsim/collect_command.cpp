@@ -13,7 +13,8 @@
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_collect.h"
 #include "engine/dpm/dpm_dataset_file.h"
-#include "tools/slipsim/dpm_progress_bar.h"
+#include "tools/slipsim/object_options.h"
+#include "tools/slipsim/progress_line.h"
 
 namespace slip::cli {
 namespace {
@@ -64,7 +65,7 @@ void RunCollect(const CollectOptions& o) {
   // fail before minutes of simulation if the file cannot be written
   if (!std::ofstream(o.out, std::ios::app)) throw ConfigError(o.out + ": cannot create the file (does the folder exist?)");
   const auto t0 = std::chrono::steady_clock::now();
-  ProgressBar bar(!o.quiet);
+  ProgressLine bar(!o.quiet);
   std::string phase;
   const DpmCollectResult r = CollectDemonstrations(c, [&](const std::string& p, int done, int total) {
     if (p != phase && !phase.empty()) bar.Finish();
@@ -118,6 +119,7 @@ void AddCollectCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 200.0));
   cmd->add_flag("--json", o->json, "Print a JSON summary");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
+  AddObjectDefaultsOptions(cmd);
   cmd->callback([o] { RunCollect(*o); });
 }
 

@@ -20,7 +20,9 @@
 #include "engine/scenario/experiment_scene.h"
 #include "engine/scenario/slip_procedure.h"
 #include "tools/slipsim/experiment_output.h"
+#include "tools/slipsim/object_options.h"
 #include "tools/slipsim/objects_command.h"
+#include "tools/slipsim/progress_line.h"
 
 namespace slip::cli {
 namespace {
@@ -127,6 +129,7 @@ void Parallel(int count, int threads, const Job& job, const std::string& what) {
   std::atomic<int> next{0}, done{0};
   std::mutex print;
   std::exception_ptr error;
+  ProgressLine progress;
   auto worker = [&] {
     for (int i; (i = next.fetch_add(1)) < count;) {
       try {
@@ -140,13 +143,13 @@ void Parallel(int count, int threads, const Job& job, const std::string& what) {
       }
       const int d = ++done;
       const std::lock_guard<std::mutex> lock(print);
-      std::cerr << "\revaluate: " << what << " " << d << "/" << count << std::flush;
+      progress.Update("evaluate: " + what, d, count);
     }
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, std::min(threads, count)); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (count > 0) std::cerr << "\n";
+  progress.Finish();
   if (error) std::rethrow_exception(error);
 }
 
@@ -170,6 +173,7 @@ std::vector<EvalObject> SelectObjects(const std::string& spec) {
     o.urdf = ResolveObjectUrdf(n);  // throws ConfigError for an unknown id or a missing file
     o.bundled = o.urdf != n;
     o.name = o.bundled ? n : std::filesystem::path(n).stem().string();
+    if (!o.bundled) NoteInferredObject(o.urdf);
     out.push_back(o);
   }
   return out;
@@ -453,6 +457,7 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--max-duration-s", o->max_duration_s, "Episode limit when nothing stops the object [s]")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print JSON instead of a table");
+  AddObjectDefaultsOptions(cmd);
   cmd->callback([o] { Evaluate(*o); });
 }
 

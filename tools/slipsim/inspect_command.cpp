@@ -6,8 +6,11 @@
 #include <iostream>
 #include <memory>
 
+#include "engine/core/config_error.h"
+#include "engine/sim/object_defaults.h"
 #include "engine/sim/rigid_body_groups.h"
 #include "engine/sim/urdf_loader.h"
+#include "tools/slipsim/object_options.h"
 
 namespace slip::cli {
 namespace {
@@ -34,7 +37,24 @@ const char* GeometryName(GeometryType t) {
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-nlohmann::json ToJson(const RobotModel& m) {
+// the model as loaded; a single body also as the object to grasp it would be, or why not
+struct Inspected {
+  std::shared_ptr<const RobotModel> model;
+  std::string not_graspable;  // why it cannot be grasped ("" = it can, or it is a robot)
+};
+
+Inspected Inspect(const std::string& file) {
+  Inspected out{LoadUrdf(file), ""};
+  if (!IsGraspableBody(*out.model)) return out;
+  try {
+    out.model = LoadObjectUrdf(file);
+  } catch (const ConfigError& e) {
+    out.not_graspable = e.what();
+  }
+  return out;
+}
+
+nlohmann::json ToJson(const RobotModel& m, const std::string& not_graspable) {
   nlohmann::json links = nlohmann::json::array();
   for (const LinkModel& l : m.links) {
     nlohmann::json j{{"name", l.name}};
@@ -94,14 +114,27 @@ nlohmann::json ToJson(const RobotModel& m) {
                      {"rigid_bodies", GroupRigidBodies(m).size()},
                      {"simulated_as", m.MovableJoints().empty() ? "free rigid body" : "fixed-base multibody"}};
   if (m.object) {
-    out["object"] = {{"id", m.object->id}, {"description", m.object->description},
-                     {"surface_radius_m", m.object->surface_radius}, {"deformable", m.object->deformable},
-                     {"grasp_frame", m.object->grasp_frame}};
+    const ObjectInfo& o = *m.object;
+    const ContactMaterial& mat = m.links[m.root].material;
+    out["object"] = {{"id", o.id}, {"description", o.description},
+                     {"surface_radius_m", o.surface_radius}, {"deformable", o.deformable},
+                     {"grasp_frame", o.grasp_frame}, {"width_m", o.width}, {"com_distance_m", o.com_distance},
+                     {"material", o.material}, {"lateral_friction", mat.lateral_friction},
+                     {"patch_length_m", mat.patch_length}, {"patch_width_m", mat.patch_width},
+                     {"inferred", o.inferred}, {"material_inferred", o.material_inferred}};
+    const int grasp = m.FindLink(o.grasp_frame);
+    if (grasp >= 0) {
+      const Eigen::Isometry3d X = m.LinkPoseInRoot(grasp);
+      out["object"]["grasp_origin_m"] = Vec(X.translation());
+      out["object"]["grasp_axis"] = Vec(X.linear().col(0));
+      out["object"]["long_axis"] = Vec(X.linear().col(2));
+    }
   }
+  if (!not_graspable.empty()) out["not_graspable"] = not_graspable;
   return out;
 }
 
-void PrintText(const RobotModel& m) {
+void PrintText(const RobotModel& m, const std::string& not_graspable) {
   fmt::print("{} ({})\n", m.name, m.source_file);
   fmt::print("simulated as: {}, {} rigid bodies, {} moving joints\n",
              m.MovableJoints().empty() ? "free rigid body" : "fixed-base multibody", GroupRigidBodies(m).size(),
@@ -132,6 +165,23 @@ void PrintText(const RobotModel& m) {
     fmt::print("\n");
   }
   fmt::print("\ntotal mass {:.4f} kg, moving mass {:.4f} kg (all but the root link)\n", m.TotalMass(), m.MovingMass());
+  if (m.object && m.object->width > 0.0) {
+    const ObjectInfo& o = *m.object;
+    const ContactMaterial& mat = m.links[m.root].material;
+    const Eigen::Isometry3d X = m.LinkPoseInRoot(m.FindLink(o.grasp_frame));
+    const Eigen::Vector3d p = X.translation() * 1e3;
+    fmt::print("\nas an object to grasp (slip, gridsearch, evaluate, scenes):\n");
+    fmt::print("  grasp frame '{}' at ({:.3f}, {:.3f}, {:.3f}) mm, {:.1f} mm wide across its x axis, surface radius "
+               "{:.3f} mm, COM {:.1f} mm from the grasp axis\n",
+               o.grasp_frame, p.x(), p.y(), p.z(), o.width * 1e3, o.surface_radius * 1e3, o.com_distance * 1e3);
+    fmt::print("  material {}: friction {:g}, patch {:g} x {:g} mm, {}\n", o.material, mat.lateral_friction,
+               mat.patch_length * 1e3, mat.patch_width * 1e3, mat.deformable ? "deformable" : "rigid");
+    const std::vector<std::string> inferred = InferredValues(m);
+    for (const std::string& v : inferred) fmt::print("  inferred: {}\n", v);
+    if (inferred.empty()) fmt::print("  every value from its contact sidecar\n");
+  } else if (!not_graspable.empty()) {
+    fmt::print("\nnot an object to grasp: {}\n", not_graspable);
+  }
 }
 
 }  // namespace
@@ -142,12 +192,13 @@ void AddInspectCommand(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   cmd->add_option("file", *file, "URDF file")->required();
   cmd->add_flag("--json", *json, "Print JSON instead of a table");
+  AddObjectDefaultsOptions(cmd);
   cmd->callback([file, json] {
-    const auto model = LoadUrdf(*file);
+    const Inspected in = Inspect(*file);
     if (*json) {
-      std::cout << ToJson(*model).dump(2) << "\n";
+      std::cout << ToJson(*in.model, in.not_graspable).dump(2) << "\n";
     } else {
-      PrintText(*model);
+      PrintText(*in.model, in.not_graspable);
     }
   });
 }

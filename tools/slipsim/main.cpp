@@ -11,6 +11,7 @@
 #include "tools/slipsim/collect_command.h"
 #include "tools/slipsim/evaluate_command.h"
 #include "tools/slipsim/inspect_command.h"
+#include "tools/slipsim/object_template_command.h"
 #include "tools/slipsim/objects_command.h"
 #include "tools/slipsim/render_command.h"
 #include "tools/slipsim/run_command.h"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   slip::cli::AddRenderCommand(app);
   slip::cli::AddViewCommand(app);
   slip::cli::AddObjectsCommand(app);
+  slip::cli::AddObjectTemplateCommand(app);
   slip::cli::AddSlipCommand(app);
   slip::cli::AddGridSearchCommand(app);
   slip::cli::AddCollectCommand(app);

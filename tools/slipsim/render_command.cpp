@@ -14,6 +14,8 @@
 #include "engine/core/config_error.h"
 #include "engine/render/frame_recorder.h"
 #include "engine/render/scene_player.h"
+#include "tools/slipsim/object_options.h"
+#include "tools/slipsim/progress_line.h"
 
 namespace slip::cli {
 namespace {
@@ -95,6 +97,7 @@ void Render(const RenderOptions& o) {
   std::vector<std::pair<double, double>> angles;  // (time, angle) per frame, for the strip labels
   int frames = 0;
   const int total = static_cast<int>(std::floor(player.duration() * o.fps)) + 1;
+  ProgressLine progress;
   auto grab = [&] {
     const auto t = std::chrono::steady_clock::now();
     if (!o.fixed_camera) aim(camera_now());
@@ -108,7 +111,7 @@ void Render(const RenderOptions& o) {
     angles.emplace_back(player.time(), angle);
     recorder.Add(image, player.time(), "");
     ++frames;
-    if (frames % 10 == 0) std::cerr << fmt::format("\rrender: frame {} of about {}", frames, total) << std::flush;
+    progress.Update("render", std::min(frames, total), total, "frames");
   };
   grab();
   next_frame = 1.0 / o.fps;
@@ -125,7 +128,7 @@ void Render(const RenderOptions& o) {
       next_frame += 1.0 / o.fps;
     }
   }
-  std::cerr << "\r" << std::string(40, ' ') << "\r";
+  progress.Finish();
 
   // the strip: from the slope (if any) to the end, labelled with time since the slope and angle
   auto label = [&](double t) {
@@ -209,6 +212,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_flag("--no-png", o->no_png, "Do not write the PNG frames (video and strip only)");
   cmd->add_flag("--no-labels", o->no_labels, "No caption on the frames");
   cmd->add_flag("--json", o->json, "Print a JSON summary");
+  AddObjectDefaultsOptions(cmd);
   cmd->callback([o] { Render(*o); });
 }
 

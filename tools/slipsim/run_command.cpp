@@ -14,6 +14,7 @@
 #include "engine/scenario/experiment_scene.h"
 #include "engine/scenario/scene_run.h"
 #include "tools/slipsim/experiment_output.h"
+#include "tools/slipsim/object_options.h"
 #include "tools/slipsim/slip_command.h"
 
 namespace slip::cli {
@@ -113,6 +114,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--controller", x->controller, "Experiment scenes: run this controller instead of the scene's");
   cmd->add_option("--param", x->params, "Experiment scenes: a controller parameter key=value (repeatable)");
   cmd->add_option("--csv", x->csv, "Experiment scenes: write the per-tick record to this CSV");
+  AddObjectDefaultsOptions(cmd);
   cmd->callback([=] {
     SceneConfig config = LoadScene(*file, x->set);
     if (config.experiment) return RunExperimentScene(config, *x, *duration, *json);

@@ -10,6 +10,8 @@
 
 #include "engine/core/config_error.h"
 #include "engine/scenario/slip_procedure.h"
+#include "tools/slipsim/object_options.h"
+#include "tools/slipsim/progress_line.h"
 
 namespace slip::cli {
 namespace {
@@ -107,10 +109,12 @@ void AddSlipCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Random seed (sensor noise, label model)");
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->add_option("--csv", o->csv, "Write the 100 Hz trajectory and all 58 tactile values to this CSV");
+  AddObjectDefaultsOptions(cmd);
   cmd->callback([o] {
     if (o->open < 0 && o->force < 0.0) throw CLI::ValidationError("--open or --grip-force-n", "give one of them");
     SlipRigConfig rig;
     rig.object_urdf = ResolveObjectUrdf(o->object);
+    NoteInferredObject(rig.object_urdf);
     rig.seed = o->seed;
     SlipProcedureConfig p;
     p.opening_units = std::max(0, o->open);
@@ -131,14 +135,17 @@ void AddGridSearchCommand(CLI::App& app) {
   cmd->add_option("--object", *object, "Object id or URDF")->required();
   cmd->add_option("--seed", *seed, "Random seed");
   cmd->add_flag("--json", *json, "Print JSON");
+  AddObjectDefaultsOptions(cmd);
   cmd->callback([=] {
     SlipRigConfig rig;
     rig.object_urdf = ResolveObjectUrdf(*object);
+    NoteInferredObject(rig.object_urdf);
     rig.seed = *seed;
+    ProgressLine progress(!*json);
     const GridSearchResult g = GridSearchOpening(rig, 15, 7.0, [&](int n) {
-      if (!*json) fmt::print(stderr, "\r[gridsearch] trying opening {:2d}/15", n);
+      progress.Update("gridsearch", n, 16, fmt::format("trying opening {}", n));
     });
-    if (!*json) fmt::print(stderr, "\n");
+    progress.Finish();
     if (*json) {
       nlohmann::json angles = nlohmann::json::array();
       for (double a : g.max_angle_per_unit) angles.push_back(a * kRadToDeg);

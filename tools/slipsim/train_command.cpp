@@ -10,7 +10,7 @@
 #include "engine/dpm/dpm_dataset_file.h"
 #include "engine/dpm/dpm_model_file.h"
 #include "engine/dpm/dpm_training.h"
-#include "tools/slipsim/dpm_progress_bar.h"
+#include "tools/slipsim/progress_line.h"
 
 namespace slip::cli {
 namespace {
@@ -26,7 +26,7 @@ struct TrainOptions {
 
 void RunTrain(const TrainOptions& o) {
   const DpmDataset dataset = ReadDpmDataset(o.data);
-  ProgressBar bar(!o.quiet);
+  ProgressLine bar(!o.quiet);
   const DpmTrainResult r = TrainDpm(dataset, o.config, [&](const DpmEpochReport& e, int batch, int batches) {
     const std::string val = batch == batches ? fmt::format("val {:.4f} ({:.1f} deg rmse){}", e.validation_loss,
                                                            e.validation_rmse * kRadToDeg, e.best ? " *" : "")

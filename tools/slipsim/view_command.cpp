@@ -4,6 +4,7 @@
 #include <string>
 
 #include "engine/core/config_error.h"
+#include "tools/slipsim/object_options.h"
 #ifdef SLIP_HAS_VIEWER
 #include "engine/render/viewer/viewer.h"
 #endif
@@ -39,6 +40,7 @@ void AddViewCommand(CLI::App& app) {
   cmd->add_flag("--no-hud", [o](int64_t) { o->hud = false; }, "Start without the HUD (H toggles it)");
   cmd->add_option("--frames", o->frames, "Draw N frames (1/30 s of wall time each), then exit (for tests)");
   cmd->add_option("--screenshot", o->screenshot, "Write the last frame (or each P) to this PNG");
+  AddObjectDefaultsOptions(cmd);
 #ifdef SLIP_HAS_VIEWER
   cmd->callback([o] { RunViewer(*o); });
 #else

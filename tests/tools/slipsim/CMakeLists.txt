@@ -1,5 +1,16 @@
+# The CLI's own helpers (progress output, the object template) as unit tests.
+set(SLIPSIM_SRC ${CMAKE_SOURCE_DIR}/tools/slipsim)
+slip_add_test(slip_cli_tests unit
+  SOURCES progress_line_test.cpp object_template_command_test.cpp
+    ${SLIPSIM_SRC}/progress_line.cpp ${SLIPSIM_SRC}/object_template_command.cpp ${SLIPSIM_SRC}/object_options.cpp
+  LIBS slip_sim slip_core CLI11::CLI11 fmt::fmt)
+
 # The CLI end to end: exit codes, one-line errors, JSON, --help on every subcommand.
 set(SLIPSIM $<TARGET_FILE:slipsim>)
 set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
 add_test(NAME slipsim_cli COMMAND bash ${CLI_TEST} ${SLIPSIM} ${CMAKE_SOURCE_DIR})
 set_tests_properties(slipsim_cli PROPERTIES LABELS scene)
+
+# "Bring your own object" (README): a plain URDF through every command
+add_test(NAME slipsim_own_object COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/own_object_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
+set_tests_properties(slipsim_own_object PROPERTIES LABELS scene)

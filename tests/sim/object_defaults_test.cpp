@@ -1,0 +1,174 @@
+// Objects users bring: the grasp frame, surface radius and material inferred for a plain URDF,
+// a sidecar overriding them key by key, and the one-line errors of objects that cannot be grasped.
+
+#include "engine/sim/object_defaults.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "engine/core/config_error.h"
+#include "engine/core/pivot_model.h"
+#include "engine/sim/robot_model.h"
+#include "engine/sim/urdf_loader.h"
+#include "tests/support/inline_urdf.h"
+#include "tests/support/temp_dir.h"
+
+namespace slip {
+namespace {
+
+using testing::Inertial;
+using testing::Num;
+using testing::TempDir;
+
+// a uniform solid cylinder of radius r and length l [m], mass m [kg], its axis along the link's z
+// (or, turned, along x)
+std::string Cylinder(double m, double r, double l, bool along_x = false) {
+  const double axial = 0.5 * m * r * r, transverse = m * (3 * r * r + l * l) / 12.0;
+  const std::string geometry = "<geometry><cylinder radius=\"" + Num(r) + "\" length=\"" + Num(l) + "\"/></geometry>";
+  const std::string origin = along_x ? "<origin xyz=\"0 0 0\" rpy=\"0 1.5707963267948966 0\"/>" : "";
+  return "<robot name=\"can\"><link name=\"body\">" +
+         (along_x ? Inertial(m, "0 0 0", axial, transverse, transverse) : Inertial(m, "0 0 0", transverse, transverse, axial)) +
+         "<collision>" + origin + geometry + "</collision></link></robot>\n";
+}
+
+std::string Box(double m, double x, double y, double z) {
+  return "<robot name=\"box\"><link name=\"body\">" +
+         Inertial(m, "0 0 0", m * (y * y + z * z) / 12, m * (x * x + z * z) / 12, m * (x * x + y * y) / 12) +
+         "<collision><geometry><box size=\"" + Num(x) + " " + Num(y) + " " + Num(z) + "\"/></geometry></collision>"
+         "</link></robot>\n";
+}
+
+bool Has(const std::vector<std::string>& keys, const std::string& key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+std::string ErrorOf(const std::string& file, const ObjectDefaults& d = {}) {
+  try {
+    LoadObjectUrdf(file, d);
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ObjectDefaultsTest, PlainCylinderGetsAGraspFrameBelowTheComAcrossTheBody) {
+  TempDir dir;
+  const std::string file = dir.Write("can.urdf", Cylinder(0.12, 0.025, 0.15));
+  ObjectDefaults d;
+  d.grasp_offset = 0.035;
+  const auto m = LoadObjectUrdf(file, d);
+  ASSERT_TRUE(m->object);
+  const ObjectInfo& o = *m->object;
+  EXPECT_EQ(o.id, "can");
+  EXPECT_EQ(o.material, "plastic");
+  const int grasp = m->FindLink(o.grasp_frame);
+  ASSERT_GE(grasp, 0);
+  const Eigen::Isometry3d X = m->LinkPoseInRoot(grasp);
+  EXPECT_TRUE(X.translation().isApprox(Eigen::Vector3d(0, 0, -0.035), 1e-12)) << X.translation().transpose();
+  EXPECT_TRUE(X.linear().col(2).isApprox(Eigen::Vector3d::UnitZ()));  // the long axis, toward the COM
+  EXPECT_NEAR(X.linear().col(0).z(), 0.0, 1e-12);                     // the grasp axis across it
+  EXPECT_NEAR(o.width, 0.050, 1e-4);
+  EXPECT_NEAR(o.surface_radius, 0.025, 5e-5);
+  EXPECT_NEAR(o.com_distance, 0.035, 1e-9);
+  EXPECT_DOUBLE_EQ(o.mass, 0.12);
+  // the preset's material with the Hertz patch on that radius, torsion derived from the patch
+  const ContactMaterial& mat = m->links[m->root].material;
+  EXPECT_DOUBLE_EQ(mat.lateral_friction, 0.65);
+  EXPECT_DOUBLE_EQ(mat.patch_length, 0.020);
+  EXPECT_NEAR(mat.patch_width, PresetPatchWidth(*FindMaterialPreset("plastic"), o.surface_radius), 1e-5);
+  EXPECT_NEAR(mat.patch_width, 0.0044, 0.0002);  // 2 sqrt(4 F R / (pi L E*)) at 10 N, R 25 mm
+  EXPECT_DOUBLE_EQ(mat.spinning_friction, mat.lateral_friction * RectangleMeanRadius(mat.patch_width, mat.patch_length));
+  EXPECT_FALSE(o.deformable);
+  for (const char* key : {"grasp_xyz_mm", "grasp_rpy_deg", "surface_radius_mm", "material", "deformable"})
+    EXPECT_TRUE(Has(o.inferred, key)) << key;
+  EXPECT_EQ(o.material_inferred.size(), SidecarMaterialKeys().size());
+  EXPECT_FALSE(InferredValues(*m).empty());
+}
+
+TEST(ObjectDefaultsTest, LongAxisIsTheSmallestPrincipalMomentAndTheGraspAxisTheNarrowerSide) {
+  TempDir dir;
+  const auto x_long = LoadObjectUrdf(dir.Write("x.urdf", Cylinder(0.1, 0.02, 0.16, true)), ObjectDefaults{});
+  const Eigen::Isometry3d X = x_long->LinkPoseInRoot(x_long->FindLink("grasp"));
+  EXPECT_TRUE(X.translation().isApprox(Eigen::Vector3d(-0.030, 0, 0), 1e-9)) << X.translation().transpose();
+  EXPECT_TRUE(X.linear().col(2).isApprox(Eigen::Vector3d::UnitX(), 1e-9));
+  EXPECT_NEAR(x_long->object->surface_radius, 0.020, 5e-5);
+
+  // a 60 x 40 mm section: the pads close across the 40 mm
+  const auto box = LoadObjectUrdf(dir.Write("box.urdf", Box(0.2, 0.06, 0.04, 0.15)), ObjectDefaults{});
+  const Eigen::Isometry3d B = box->LinkPoseInRoot(box->FindLink("grasp"));
+  EXPECT_TRUE(B.linear().col(0).cwiseAbs().isApprox(Eigen::Vector3d::UnitY(), 1e-9)) << B.linear();
+  EXPECT_NEAR(box->object->width, 0.040, 1e-6);
+}
+
+TEST(ObjectDefaultsTest, MaterialPresetsAndDeformableObjects) {
+  TempDir dir;
+  const std::string file = dir.Write("towel.urdf", Cylinder(0.12, 0.035, 0.15));
+  ObjectDefaults d;
+  d.material = "foam";
+  const auto m = LoadObjectUrdf(file, d);
+  EXPECT_TRUE(m->object->deformable);
+  EXPECT_DOUBLE_EQ(m->links[m->root].material.lateral_friction, 0.8);
+  EXPECT_DOUBLE_EQ(m->links[m->root].material.patch_width, 0.012);
+  EXPECT_EQ(MaterialPresetNames(), "plastic, metal, cardboard, foam");
+  d.material = "jelly";
+  EXPECT_EQ(ErrorOf(file, d), file + ": unknown material preset 'jelly': use one of plastic, metal, cardboard, foam");
+}
+
+TEST(ObjectDefaultsTest, ASidecarOverridesEachValueItGives) {
+  TempDir dir;
+  const std::string file = dir.Write("can.urdf", Cylinder(0.12, 0.025, 0.15));
+  dir.Write("can.contact.yaml",
+            "format: slipsim-contact-1\nlinks:\n  body:\n    lateral_friction: 0.9\nobject:\n  material: metal\n"
+            "  surface_radius_mm: 20\n  grasp_xyz_mm: [0, 0, -40]\n");
+  const auto m = LoadObjectUrdf(file, ObjectDefaults{});
+  const ObjectInfo& o = *m->object;
+  EXPECT_DOUBLE_EQ(m->links[m->root].material.lateral_friction, 0.9);  // the sidecar's
+  EXPECT_DOUBLE_EQ(m->links[m->root].material.patch_length, 0.020);    // the metal preset's
+  EXPECT_EQ(o.material, "metal");
+  EXPECT_DOUBLE_EQ(o.surface_radius, 0.020);
+  EXPECT_TRUE(m->LinkPoseInRoot(m->FindLink(o.grasp_frame)).translation().isApprox(Eigen::Vector3d(0, 0, -0.04)));
+  EXPECT_FALSE(Has(o.inferred, "surface_radius_mm"));
+  EXPECT_FALSE(Has(o.inferred, "grasp_xyz_mm"));
+  EXPECT_TRUE(Has(o.inferred, "grasp_rpy_deg"));
+  EXPECT_FALSE(Has(o.material_inferred, "lateral_friction"));
+  EXPECT_TRUE(Has(o.material_inferred, "patch_width_mm"));
+}
+
+TEST(ObjectDefaultsTest, AUrdfGraspLinkIsUsedAndBundledObjectsAreUnchanged) {
+  TempDir dir;
+  const std::string file = dir.Write(
+      "tube.urdf", "<robot name=\"tube\"><link name=\"body\">" + Inertial(0.1, "0 0 0", 2e-4, 2e-4, 1.3e-5) +
+                       "<collision><geometry><cylinder radius=\"0.016\" length=\"0.16\"/></geometry></collision></link>"
+                       "<link name=\"grasp\"/><joint name=\"g\" type=\"fixed\"><parent link=\"body\"/><child link=\"grasp\"/>"
+                       "<origin xyz=\"0 0 -0.05\"/></joint></robot>\n");
+  const auto m = LoadObjectUrdf(file, ObjectDefaults{});
+  EXPECT_EQ(m->object->grasp_frame, "grasp");
+  EXPECT_EQ(m->links.size(), 2u);  // no link added
+  EXPECT_NEAR(m->object->surface_radius, 0.016, 5e-5);
+}
+
+TEST(ObjectDefaultsTest, ObjectsThatCannotBeGraspedSayWhy) {
+  TempDir dir;
+  const std::string wide = dir.Write("wide.urdf", Box(0.3, 0.1, 0.09, 0.2));
+  EXPECT_EQ(ErrorOf(wide), wide + ": link 'body': 90.0 mm wide across the grasp axis at the grasp frame, more than the "
+                                  "gripper's 85.0 mm stroke: grasp it where it is narrower (--grasp-offset-mm or the "
+                                  "grasp pose in the sidecar) or scale the model");
+  const std::string can = dir.Write("can.urdf", Cylinder(0.12, 0.025, 0.15));
+  ObjectDefaults far;
+  far.grasp_offset = 0.2;
+  EXPECT_EQ(ErrorOf(can, far).substr(0, can.size() + 78),
+            can + ": link 'body': the grasp frame at (0.0, 0.0, -200.0) mm in the body link lies outside the body");
+  EXPECT_NE(ErrorOf(can, far).find("reaches 75.0 mm below the COM"), std::string::npos) << ErrorOf(can, far);
+  const std::string sidecar = dir.Write("can.contact.yaml", "format: slipsim-contact-1\nobject:\n  grasp_xyz_mm: [60, 0, 0]\n");
+  EXPECT_NE(ErrorOf(can).find(sidecar + ": key 'grasp_xyz_mm': the grasp frame at (60.0, 0.0, 0.0) mm"), std::string::npos)
+      << ErrorOf(can);
+  const std::string frame = dir.Write("frame.urdf", "<robot name=\"f\"><link name=\"body\">" +
+                                                        Inertial(0.1, "0 0 0", 1e-4, 1e-4, 1e-4) + "</link></robot>\n");
+  EXPECT_EQ(ErrorOf(frame), frame + ": link 'body': no <collision> geometry to grasp: add a collision box, cylinder, "
+                                    "sphere or mesh");
+}
+
+}  // namespace
+}  // namespace slip
