@@ -63,7 +63,8 @@ bool IsGraspableBody(const RobotModel& model);
 /// give from the preset), the ObjectInfo (each missing key inferred, listed in `inferred`) and,
 /// unless the sidecar names a URDF link, a massless grasp link fixed to the body. Throws
 /// ConfigError naming the file and the problem: moving joints, no collision geometry, an
-/// unknown preset, a grasp frame outside the body, a body wider than defaults.max_width.
+/// unknown preset, a grasp frame outside the body, a body wider than defaults.max_width, a
+/// sidecar that sets the contact patch to nothing.
 /// `sidecar` is null when there is none.
 void CompleteObject(RobotModel& model, const ContactSidecar* sidecar, const ObjectDefaults& defaults);
 

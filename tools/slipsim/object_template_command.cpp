@@ -21,7 +21,7 @@ constexpr double kDegToRad = M_PI / 180.0;
 
 // the sidecar's units at the precision the object defaults round to (so values read back exactly)
 double Round(double v, double per_unit) { return std::round(v * per_unit) / per_unit; }
-std::string Mm(double metres) { return fmt::format("{}", Round(metres * 1e3, 1e3)); }
+std::string Mm(double metres) { return fmt::format("{}", Round(metres * 1e3, 1e3) + 0.0); }
 
 // `key: value` padded so that the comments line up
 std::string Line(int indent, const std::string& key, const std::string& value, const std::string& comment) {

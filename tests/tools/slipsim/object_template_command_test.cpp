@@ -41,7 +41,7 @@ TEST(ObjectTemplateTest, TheWrittenSidecarReadsBackAsTheInferredObject) {
       "<robot name=\"bottle\"><link name=\"body\">" + testing::Inertial(0.15, "0.001 0.002 0", 1.5e-5, 3e-4, 3e-4) +
       "<collision><origin xyz=\"0 0 0\" rpy=\"0 1.5707963267948966 0\"/><geometry><cylinder radius=\"0.0225\" "
       "length=\"0.17\"/></geometry></collision></link></robot>\n";
-  for (const std::string& material : {"plastic", "foam"}) {
+  for (const std::string material : {"plastic", "foam"}) {
     const std::string file = dir.Write(material + "/bottle.urdf", turned);
     ObjectDefaults d;
     d.material = material;

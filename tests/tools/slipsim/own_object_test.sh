@@ -23,7 +23,7 @@ expect_bad() {  # expect_bad NAME EXPECTED_SUBSTRING ARGS...: exit 2, one line o
   check "$name: message has '$expected' ($(cat "$tmp/err"))" grep -qF -- "$expected" "$tmp/err"
 }
 can="$tmp/can.urdf"
-cp "$root/tests/testdata/objects/cyl_d50_l150_m120.urdf" "$can"
+cp "$root/tests/testdata/objects/cyl_d40_l200_m200.urdf" "$can"
 
 # inspect: what will be simulated, the inferred values marked
 "$slipsim" inspect "$can" >"$tmp/inspect.txt"
@@ -34,7 +34,7 @@ check "inspect --json: the object block with the options' values" python3 - "$tm
 import json, sys
 o = json.load(open(sys.argv[1]))["object"]
 assert o["material"] == "metal" and o["lateral_friction"] == 0.6, o
-assert abs(o["grasp_origin_m"][2] + 0.040) < 1e-9 and abs(o["surface_radius_m"] - 0.025) < 1e-4, o
+assert abs(o["grasp_origin_m"][2] + 0.040) < 1e-9 and abs(o["surface_radius_m"] - 0.020) < 1e-4, o
 assert "surface_radius_mm" in o["inferred"] and "lateral_friction" in o["material_inferred"], o
 PY
 
@@ -57,7 +57,7 @@ check "the template gives the same grid search" cmp -s "$tmp/grid1.json" "$tmp/g
 check "with a complete sidecar nothing is inferred" test ! -s "$tmp/grid2.err"
 
 # a tiny model from the object's own demonstrations, then the stopping experiment with it
-"$slipsim" collect --out "$tmp/demos.h5" --demos 2 --objects "$can" --open "$can=$opening" --jobs 2 --quiet >/dev/null 2>&1
+"$slipsim" collect --out "$tmp/demos.h5" --demos 6 --objects "$can" --open "$can=$opening" --jobs 2 --quiet >/dev/null 2>&1
 check "collect exit 0" test $? -eq 0
 "$slipsim" train --data "$tmp/demos.h5" --out "$tmp/tiny.pt" --hidden 4 --dense1 8 --dense2 8 --epochs 1 --threads 1 \
   --quiet >/dev/null 2>&1
@@ -83,10 +83,10 @@ check "render writes frames" test -s "$tmp/frames/frame_00000.png"
 sed 's/<origin xyz="0 0 0" rpy="0 0 0"\/>/<origin xyz="nan 0 0" rpy="0 0 0"\/>/' "$can" >"$tmp/nan.urdf"
 expect_bad nan_attribute "$tmp/nan.urdf:6: link 'body': attribute 'xyz' of <origin> is 'nan 0 0': not a finite number" \
   inspect "$tmp/nan.urdf"
-sed 's/radius="0.025"/radius="0.045"/g' "$can" >"$tmp/wide.urdf"
+sed 's/radius="0.02"/radius="0.045"/g' "$can" >"$tmp/wide.urdf"
 expect_bad too_wide "$tmp/wide.urdf: link 'body': 90.0 mm wide across the grasp axis at the grasp frame, more than the gripper's 85.0 mm stroke" \
   slip --object "$tmp/wide.urdf" --open 5
-expect_bad grasp_outside "$tmp/can2.urdf: link 'body': the grasp frame at (0.0, 0.0, -120.0) mm in the body link lies outside the body" \
+expect_bad grasp_outside "$tmp/can2.urdf: link 'body': the grasp frame at (0.0, 0.0, -120.0) mm in the body link lies outside the body (it reaches 100.0 mm below the COM" \
   gridsearch --object "$(cp "$can" "$tmp/can2.urdf"; echo "$tmp/can2.urdf")" --grasp-offset-mm 120
 printf 'format: slipsim-contact-1\nobject:\n  grasp_frame: handle\n' >"$tmp/can2.contact.yaml"
 expect_bad sidecar_missing_link "$tmp/can2.contact.yaml: key 'grasp_frame': grasp frame 'handle' is not a link of $tmp/can2.urdf" \
