@@ -177,7 +177,9 @@ TEST(SlipRigTest, RejectsUnknownObjectsAndObjectsWiderThanTheStroke) {
     SlipRig rig(config);
     FAIL() << "a 95 mm wide object fit an 85 mm stroke";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("wider than the gripper opens"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mm wide across the grasp axis at the grasp frame, more than the gripper's 85.0 mm stroke"),
+              std::string::npos)
+        << e.what();
   }
 }
 
