@@ -16,7 +16,9 @@
 #include "engine/scenario/experiment_scene.h"
 #include "engine/scenario/stop_evaluation.h"
 #include "tools/slipsim/experiment_output.h"
+#include "tools/slipsim/object_options.h"
 #include "tools/slipsim/objects_command.h"
+#include "tools/slipsim/progress_line.h"
 
 namespace slip::cli {
 namespace {
@@ -64,6 +66,7 @@ std::vector<StopObject> SelectObjects(const std::string& spec) {
     o.urdf = ResolveObjectUrdf(n);  // throws ConfigError for an unknown id or a missing file
     const bool bundled = o.urdf != n;
     o.name = bundled ? n : std::filesystem::path(n).stem().string();
+    if (!bundled) NoteInferredObject(o.urdf);
     // the opening: the calibration file's for bundled objects, the paper's grid search for a user's URDF
     if (const std::optional<int> calibrated = bundled ? BundledOpeningUnits(o.name) : std::nullopt) {
       o.opening = *calibrated;
@@ -138,14 +141,16 @@ void Evaluate(const Options& opt) {
   config.threads = opt.threads;
   for (const StopObject& o : config.objects)
     if (o.opening < 0) std::cerr << "evaluate: grid search of the opening for " << o.name << "\n";
+  // a live line on a terminal, plain rate-limited lines in a log (the callback runs under a lock)
+  ProgressLine progress;
   std::string batch;
   const StopEvaluationResult result =
       EvaluateStopping(config, BuiltinControllers(), [&](const std::string& what, int done, int total) {
-        if (!batch.empty() && what != batch) std::cerr << "\n";
+        if (!batch.empty() && what != batch) progress.Finish();
         batch = what;
-        std::cerr << "\revaluate: " << what << " " << done << "/" << total << std::flush;
+        progress.Update("evaluate: " + what, done, total);
       });
-  if (!batch.empty()) std::cerr << "\n";
+  progress.Finish();
   const std::vector<StopController>& controllers = config.controllers;
   const std::vector<StopObject>& objects = result.objects;
   const std::vector<char>& slips = result.slips;
@@ -267,6 +272,7 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--max-duration-s", o->max_duration_s, "Episode limit when nothing stops the object [s]")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print JSON instead of a table");
+  AddObjectDefaultsOptions(cmd);
   cmd->callback([o] { Evaluate(*o); });
 }
 

@@ -15,7 +15,7 @@
 #include "engine/dpm/dpm_training.h"
 #include "engine/dpm/dpm_weight_file.h"
 #include "slip_build_info.h"
-#include "tools/slipsim/dpm_progress_bar.h"
+#include "tools/slipsim/progress_line.h"
 #include "tools/slipsim/train_command.h"
 
 namespace slip::cli {
@@ -25,7 +25,7 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 void RunTrain(const TrainOptions& o) {
   const DpmDataset dataset = ReadDpmDataset(o.data);
-  ProgressBar bar(!o.quiet);
+  ProgressLine bar(!o.quiet);
   const DpmTrainResult r = TrainDpm(dataset, o.config, [&](const DpmEpochReport& e, int batch, int batches) {
     const std::string val = batch == batches ? fmt::format("val {:.4f} ({:.1f} deg rmse){}", e.validation_loss,
                                                            e.validation_rmse * kRadToDeg, e.best ? " *" : "")
