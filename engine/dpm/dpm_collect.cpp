@@ -196,7 +196,7 @@ DpmDemoFactory SimDemoFactory(const DpmCollectConfig& c, const std::map<std::str
     rig.object_tilt = c.tilt_range * u(rng);
     rig.friction_scale = 1.0 + c.friction_range * u(rng);
     rig.tactile.counts.baseline_spread = c.baseline_spread;
-    robot.baseline_time = c.baseline_frames / rig.tactile.frame_rate_hz;
+    robot.baseline_frames = c.baseline_frames;
     robot.duration = kProcedureBudget + c.max_seconds;
     FreeSlipConfig free;
     free.grasp.open_units = openings.at(object);

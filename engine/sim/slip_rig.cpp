@@ -102,7 +102,9 @@ std::string ResolveObjectUrdf(const std::string& name_or_file) {
 
 RobotDescription DescribeSlipRig(const SlipRigConfig& config_in) {
   const SlipRigConfig config = WithDefaultRobots(config_in);
-  const UrdfLoadOptions frames_only{false, false};
+  UrdfLoadOptions frames_only;
+  frames_only.load_meshes = false;
+  frames_only.load_contact_sidecar = false;
   const auto arm = LoadUrdf(config.arm_urdf, frames_only);
   CheckArm(*arm, config.arm_urdf);
   const auto gripper = LoadUrdf(config.gripper_urdf, frames_only);

@@ -4,7 +4,7 @@ slip_add_test(slip_dpm_tests unit
   LIBS slip_dpm_training)
 slip_add_test(slip_dpm_sim_tests sim
   SOURCES dpm_collect_test.cpp
-  LIBS slip_dpm_learning slip_grasp_procedure slip_test_support)
+  LIBS slip_dpm_training slip_grasp_procedure slip_test_support)
 # its own executable: it replaces malloc to count allocations
 slip_add_test(slip_dpm_alloc_tests unit
   SOURCES dpm_predictor_alloc_test.cpp

@@ -30,7 +30,10 @@ TEST(SimRobotTest, DescribeReadsTheArmsUrdfBeforeConnectAndAgreesAfter) {
   SimRobot robot(TrainB());
   const RobotDescription before = robot.Describe();
   // the arm's URDF is the one source of the limits
-  const auto arm = LoadUrdf(std::string(SLIP_SOURCE_DIR) + "/assets/robots/ur5/ur5.urdf", {false, false});
+  UrdfLoadOptions frames_only;
+  frames_only.load_meshes = false;
+  frames_only.load_contact_sidecar = false;
+  const auto arm = LoadUrdf(std::string(SLIP_SOURCE_DIR) + "/assets/robots/ur5/ur5.urdf", frames_only);
   const std::vector<int> movable = arm->MovableJoints();
   ASSERT_EQ(movable.size(), 6u);
   for (int j = 0; j < kArmJoints; ++j) {
