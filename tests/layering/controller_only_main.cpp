@@ -52,7 +52,7 @@ int main() {
       controller->Reset(slip::RobotDescription{}, obs[0]);
       int bad = 0;
       for (size_t i = 1; i < obs.size(); ++i) bad += Finite(controller->Step(obs[i])) ? 0 : 1;
-      std::printf("%-18s %zu steps, phase %s%s\n", name.c_str(), obs.size() - 1, controller->Telemetry().phase,
+      std::printf("%-18s %zu steps, phase %s%s\n", name.c_str(), obs.size() - 1, ControllerPhaseName(controller->Telemetry().phase),
                   bad ? ", NON-FINITE COMMANDS" : "");
       failures += bad ? 1 : 0;
     }

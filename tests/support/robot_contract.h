@@ -13,6 +13,7 @@
 
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include "engine/core/robot_interface.h"
@@ -34,6 +35,9 @@ struct RobotContractCase {
   /// unnoticed.
   long allocations_per_tick = 0;
 };
+
+/// Prints a case by its name (test listings and ctest names show it instead of raw bytes).
+inline void PrintTo(const RobotContractCase& c, std::ostream* out) { *out << c.name; }
 
 class RobotContractTest : public ::testing::TestWithParam<RobotContractCase> {};
 
