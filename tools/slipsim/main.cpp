@@ -19,6 +19,7 @@
 #include "tools/slipsim/train_command.h"
 #include "tools/slipsim/training_program.h"
 #include "tools/slipsim/view_command.h"
+#include "tools/slipsim/cli_main.h"
 #include "slip_build_info.h"
 
 int main(int argc, char** argv) {
@@ -39,16 +40,5 @@ int main(int argc, char** argv) {
   slip::cli::AddAnalyzeCommand(app);
   slip::cli::AddBenchCommand(app);
   slip::cli::AddEvaluateCommand(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; a usage error exits 2 like other bad input
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  } catch (const slip::ConfigError& e) {
-    // bad input: one clear line, exit code 2
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  return slip::cli::ParseAndRun(app, argc, argv);
 }

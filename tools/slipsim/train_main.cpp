@@ -14,6 +14,7 @@
 #include "engine/dpm/dpm_model_archive.h"
 #include "engine/dpm/dpm_training.h"
 #include "engine/dpm/dpm_weight_file.h"
+#include "tools/slipsim/cli_main.h"
 #include "slip_build_info.h"
 #include "tools/slipsim/progress_line.h"
 #include "tools/slipsim/train_command.h"
@@ -62,14 +63,5 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", SLIP_VERSION);
   app.require_subcommand(1);
   slip::cli::AddTrainCommand(app, slip::cli::RunTrain);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  } catch (const slip::ConfigError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  return slip::cli::ParseAndRun(app, argc, argv);
 }
