@@ -18,6 +18,7 @@ void ArmServo::Reset(const std::vector<double>& q) {
   q_ref_ = q;
   qd_ref_.assign(q.size(), 0.0);
   active_ = q;
+  pending_ = q;  // sized now, so a later command copies without allocating
   active_mode_ = ArmCommandMode::kPosition;
   has_pending_ = false;
   time_to_next_cycle_ = 0.0;

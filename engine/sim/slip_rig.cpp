@@ -1,5 +1,6 @@
 #include "engine/sim/slip_rig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -126,6 +127,9 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   arm_ = LoadUrdf(config_.arm_urdf);
   CheckArm(*arm_, config_.arm_urdf);
   arm_tool_link_ = arm_->FindLink("tool0");
+  arm_movable_ = arm_->MovableJoints();
+  arm_q_all_.assign(arm_->joints.size(), 0.0);
+  servo_target_.assign(arm_movable_.size(), 0.0);
   const Eigen::Isometry3d X_B_tool = StartToolPose(config_);
   JointVector q_ref;
   q_ref << 0.0, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0.0;
@@ -135,7 +139,7 @@ SlipRig::SlipRig(const SlipRigConfig& config)
                      "move tool_position closer to the base");
   ArmServoConfig servo;
   servo.control_period = 1.0 / config_.control_rate_hz;
-  for (int k : arm_->MovableJoints()) {
+  for (int k : arm_movable_) {
     servo.velocity_limits.push_back(arm_->joints[k].velocity_limit);
     servo.effort_limits.push_back(arm_->joints[k].effort_limit);
   }
@@ -277,8 +281,7 @@ const std::vector<double>& SlipRig::arm_joint_velocities() const { return servo_
 
 Eigen::Isometry3d SlipRig::ArmLinkPose(int link) const {
   std::vector<double> q_all(arm_->joints.size(), 0.0);
-  const auto movable = arm_->MovableJoints();
-  for (size_t k = 0; k < movable.size(); ++k) q_all[movable[k]] = servo_->reference_position()[k];
+  for (size_t k = 0; k < arm_movable_.size(); ++k) q_all[arm_movable_[k]] = servo_->reference_position()[k];
   return arm_->LinkPoseInRoot(link, q_all);
 }
 
@@ -291,14 +294,15 @@ void SlipRig::DriveArm() {
   const double t = world_->time();
   if (t + 1e-12 >= next_control_tick_) {
     next_control_tick_ += servo_->config().control_period;
-    if (has_joint_targets_) servo_->CommandPosition(std::vector<double>(joint_targets_.begin(), joint_targets_.end()));
+    if (has_joint_targets_) {
+      std::copy(joint_targets_.begin(), joint_targets_.end(), servo_target_.begin());
+      servo_->CommandPosition(servo_target_);
+    }
   }
   servo_->Advance(dt);
   // kinematic arm: the gripper base follows the servo reference exactly
-  std::vector<double> q_all(arm_->joints.size(), 0.0);
-  const auto movable = arm_->MovableJoints();
-  for (size_t k = 0; k < movable.size(); ++k) q_all[movable[k]] = servo_->reference_position()[k];
-  const Eigen::Isometry3d X_W_tool = arm_->LinkPoseInRoot(arm_tool_link_, q_all);
+  for (size_t k = 0; k < arm_movable_.size(); ++k) arm_q_all_[arm_movable_[k]] = servo_->reference_position()[k];
+  const Eigen::Isometry3d X_W_tool = arm_->LinkPoseInRoot(arm_tool_link_, arm_q_all_);
   const Eigen::Vector3d v = (X_W_tool.translation() - X_W_base_prev_.translation()) / dt;
   const Eigen::Vector3d w = AngularVelocity(X_W_base_prev_.linear(), X_W_tool.linear(), dt);
   world_->SetBaseMotion(gripper_body_, X_W_tool, v, w);
@@ -309,7 +313,7 @@ void SlipRig::DriveArm() {
 
 void SlipRig::DriveFingers() {
   const double dt = config_.world.dt;
-  const double q = world_->JointPositions(gripper_body_)[0];
+  const double q = world_->JointPosition(gripper_body_, 0);
   const double force = 0.5 * (truth_.normal_force[0] + truth_.normal_force[1]);
   // the encoder sees the finger body: the pad surfaces' opening less both pads' compression
   const double surface_opening = 2.0 * (finger_upper_ - q);
@@ -362,19 +366,20 @@ void SlipRig::UpdateTactileAndTruth() {
   // normal force per pad from the solver
   std::array<double, 2> normal{};
   std::array<Eigen::Vector3d, 2> tangential{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  for (const ContactPoint& c : world_->Contacts(gripper_body_, object_body_))
+  world_->ForEachContact(gripper_body_, object_body_, [&](const ContactPoint& c) {
     for (int p = 0; p < 2; ++p)
       if (c.link_a == finger_groups_[p]) {
         normal[p] += c.normal_force;
         tangential[p] += c.friction_force_W;
       }
+  });
   for (int p = 0; p < 2; ++p) tangential_force_[p] = tangential[p].norm();
 
   const Eigen::Isometry3d X_WO = world_->LinkPose(object_body_, object_->root);
   const Eigen::Vector3d com = world_->LinkGroupCom(object_body_, object_->root);
   const Eigen::Vector3d v_obj = world_->LinkComLinearVelocity(object_body_, object_->root);
   const Eigen::Vector3d w_obj = world_->LinkAngularVelocity(object_body_, object_->root);
-  const double finger_speed = world_->JointVelocities(gripper_body_)[0];
+  const double finger_speed = world_->JointVelocity(gripper_body_, 0);
   const bool refresh = t + 1e-12 >= next_gap_time_;
   if (refresh) next_gap_time_ += 1.0 / config_.tactile.static_refresh_hz;
   for (int p = 0; p < 2; ++p) {

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/core/robot_description.h"
 #include "engine/core/ur_kinematics.h"
@@ -161,6 +162,10 @@ class SlipRig {
   Eigen::Vector3d base_omega_ = Eigen::Vector3d::Zero();             // [rad/s]
   bool has_joint_targets_ = false;         // a servoj target was commanded (else: hold the start)
   std::array<double, 6> joint_targets_{};  // [rad]
+  // preallocated at construction so a step allocates nothing
+  std::vector<int> arm_movable_;           // the arm's movable joints (RobotModel::MovableJoints)
+  std::vector<double> arm_q_all_;          // every arm joint's value, for its forward kinematics [rad]
+  std::vector<double> servo_target_;       // joint_targets_ as the servo takes them [rad]
   RobotDescription description_;
   double next_control_tick_ = 0.0;         // [s]
   double next_gap_time_ = 0.0;             // [s]

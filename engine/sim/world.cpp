@@ -41,6 +41,9 @@ struct World::Impl {
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
   int64_t steps = 0;
   std::string failure;
+  // forward kinematics' work arrays, kept so that moving a base each step allocates nothing
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
 
   const BulletBody& body(int id) const {
     if (id < 0 || id >= static_cast<int>(bodies.size())) throw std::out_of_range("World: no body " + std::to_string(id));
@@ -211,6 +214,16 @@ std::vector<double> World::JointVelocities(int body) const {
   return qd;
 }
 
+double World::JointPosition(int body, int k) const {
+  const BulletBody& b = impl_->body(body);
+  return b.multibody->getJointPos(b.joint_mb_link.at(k));
+}
+
+double World::JointVelocity(int body, int k) const {
+  const BulletBody& b = impl_->body(body);
+  return b.multibody->getJointVel(b.joint_mb_link.at(k));
+}
+
 void World::ResetJointState(int body, const std::vector<double>& q, const std::vector<double>& qd) {
   BulletBody& b = impl_->body(body);
   if (q.size() != b.joint_mb_link.size() || (!qd.empty() && qd.size() != q.size()))
@@ -220,10 +233,8 @@ void World::ResetJointState(int body, const std::vector<double>& q, const std::v
     b.multibody->setJointPos(b.joint_mb_link[k], q[k]);
     b.multibody->setJointVel(b.joint_mb_link[k], qd.empty() ? 0.0 : qd[k]);
   }
-  btAlignedObjectArray<btQuaternion> scratch_q;
-  btAlignedObjectArray<btVector3> scratch_m;
-  b.multibody->forwardKinematics(scratch_q, scratch_m);
-  b.multibody->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+  b.multibody->forwardKinematics(impl_->scratch_q, impl_->scratch_m);
+  b.multibody->updateCollisionObjectWorldTransforms(impl_->scratch_q, impl_->scratch_m);
 }
 
 void World::ResetBodyPose(int body, const Eigen::Isometry3d& X_WR) {
@@ -246,10 +257,8 @@ void World::SetBaseMotion(int body, const Eigen::Isometry3d& X_WR, const Eigen::
   const Eigen::Vector3d v_com = v_W + w_W.cross(X_WC.translation() - X_WR.translation());
   mb.setBaseVel(ToBt(v_com));
   mb.setBaseOmega(ToBt(w_W));
-  btAlignedObjectArray<btQuaternion> scratch_q;
-  btAlignedObjectArray<btVector3> scratch_m;
-  mb.forwardKinematics(scratch_q, scratch_m);
-  mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+  mb.forwardKinematics(impl_->scratch_q, impl_->scratch_m);
+  mb.updateCollisionObjectWorldTransforms(impl_->scratch_q, impl_->scratch_m);
 }
 
 void World::SetBodyGravity(int body, const Eigen::Vector3d& gravity) {
@@ -359,6 +368,11 @@ void World::SetJointServo(int body, int k, const JointServoCommand& c) {
 
 std::vector<ContactPoint> World::Contacts(int body_a, int body_b) const {
   std::vector<ContactPoint> out;
+  ForEachContact(body_a, body_b, [&out](const ContactPoint& c) { out.push_back(c); });
+  return out;
+}
+
+void World::VisitContacts(int body_a, int body_b, void (*visit)(const ContactPoint&, void*), void* context) const {
   const Impl& m = *impl_;
   const double dt = m.config.dt;
   btDispatcher* dispatcher = const_cast<btMultiBodyDynamicsWorld&>(m.world).getDispatcher();
@@ -393,10 +407,9 @@ std::vector<ContactPoint> World::Contacts(int body_a, int body_b) const {
       c.distance = pt.getDistance();
       c.normal_force = pt.m_appliedImpulse / dt;
       c.friction_force_W = swap ? Eigen::Vector3d(-lateral) : lateral;
-      out.push_back(c);
+      visit(c, context);
     }
   }
-  return out;
 }
 
 }  // namespace slip

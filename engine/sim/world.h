@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "engine/sim/robot_model.h"
@@ -84,6 +85,9 @@ class World {
   /// Joint positions/velocities of the movable joints in RobotModel::MovableJoints() order.
   std::vector<double> JointPositions(int body) const;
   std::vector<double> JointVelocities(int body) const;
+  /// Position [rad] or [m] / velocity [rad/s] or [m/s] of movable joint k alone; no allocation.
+  double JointPosition(int body, int k) const;
+  double JointVelocity(int body, int k) const;
   /// Teleports joints (positions, and velocities if given); for set-up, not control.
   void ResetJointState(int body, const std::vector<double>& q, const std::vector<double>& qd = {});
   /// Teleports a free body (root link frame) and sets its velocity to zero.
@@ -109,8 +113,18 @@ class World {
   /// Contact points between two bodies after the last step (every manifold point); body -1
   /// is the static world (the ground plane).
   std::vector<ContactPoint> Contacts(int body_a, int body_b) const;
+  /// The same points, in the same order, handed to `visit(const ContactPoint&)` one by one; no
+  /// allocation (for per-step code).
+  template <class Visitor>
+  void ForEachContact(int body_a, int body_b, Visitor&& visit) const {
+    using V = std::remove_reference_t<Visitor>;
+    VisitContacts(body_a, body_b, [](const ContactPoint& c, void* v) { (*static_cast<V*>(v))(c); },
+                  const_cast<void*>(static_cast<const void*>(&visit)));
+  }
 
  private:
+  void VisitContacts(int body_a, int body_b, void (*visit)(const ContactPoint&, void*), void* context) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -36,21 +36,15 @@ SimRobotConfig Failing() {
   return c;
 }
 
-// SimRobot's Read steps the physics, and the step allocates: measured 94 per 10 ms tick (about 9 per
-// 1 ms step: SlipRig::DriveArm's joint vectors and RobotModel::MovableJoints lists, the vectors
-// World::JointPositions / JointVelocities / Contacts return). SimRobot is not real-time (real_time()
-// is false); a hardware robot allows none.
-constexpr long kSimAllocationsPerTick = 110;
-
 INSTANTIATE_TEST_SUITE_P(
     SimRobot, RobotContractTest,
     ::testing::Values(
         RobotContractCase{"SimRobot", [] { return std::make_unique<SimRobot>(TrainB(0.5)); },
-                          [] { return std::make_unique<SimRobot>(Failing()); }, 100, 1e-9, kSimAllocationsPerTick},
+                          [] { return std::make_unique<SimRobot>(Failing()); }, 100, 1e-9},
         RobotContractCase{"FaultInjectingSimRobot",
                           [] { return std::make_unique<FaultInjectingRobot>(std::make_unique<SimRobot>(TrainB(0.5)), FaultPlan{}); },
                           [] { return std::make_unique<FaultInjectingRobot>(std::make_unique<SimRobot>(Failing()), FaultPlan{}); },
-                          100, 1e-9, kSimAllocationsPerTick}),
+                          100, 1e-9}),
     RobotContractName);
 
 // closes the gripper once, then commands `jump` [rad] on the base joint from where it started

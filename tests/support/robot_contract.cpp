@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "tests/support/allocation_counter.h"
+#include "tests/support/heap_call_counter.h"
 
 namespace slip::testing_support {
 
@@ -144,6 +145,7 @@ TEST_P(RobotContractTest, ReadAndWriteDoNotAllocate) {
   const Command commands[] = {Command::Hold(), Command::Gripper(100, 50, 50), servo, turn};
   constexpr int kTicks = 40;
   const long before = Allocations();
+  const long heap_before = HeapCalls();
   IoStatus status = IoStatus::kOk;
   for (int i = 0; i < kTicks && status == IoStatus::kOk; ++i) {
     Command cmd = commands[i % 4];
@@ -153,8 +155,10 @@ TEST_P(RobotContractTest, ReadAndWriteDoNotAllocate) {
     static_cast<void>(robot->failure_reason());
   }
   const long allocations = Allocations() - before;
+  const long heap_calls = HeapCalls() - heap_before;
   EXPECT_EQ(status, IoStatus::kOk) << robot->failure_reason();
-  EXPECT_LE(allocations, c.allocations_per_tick * kTicks);
+  EXPECT_EQ(allocations, 0) << "operator new in " << kTicks << " Write + Read pairs";
+  EXPECT_EQ(heap_calls, 0) << "malloc/calloc/realloc in " << kTicks << " Write + Read pairs";
 }
 
 }  // namespace

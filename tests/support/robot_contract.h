@@ -6,8 +6,10 @@
 //   INSTANTIATE_TEST_SUITE_P(SimRobot, RobotContractTest, ::testing::Values(RobotContractCase{...}),
 //                            RobotContractName);
 //
-// robot_contract.cpp holds the tests and defines the allocation counter (allocation_counter.h): add it
-// to the SOURCES of the test program and include allocation_counter.h nowhere else in that program.
+// robot_contract.cpp holds the tests and defines the allocation counters (allocation_counter.h for
+// operator new, heap_call_counter.h for malloc and its kin): add it to the SOURCES of the test program
+// and include those headers nowhere else in that program. Read and Write allocate nothing, for every
+// implementation: after Connect a Write + Read pair makes no heap call at all.
 
 #include <gtest/gtest.h>
 
@@ -29,10 +31,6 @@ struct RobotContractCase {
   std::function<std::unique_ptr<RobotInterface>()> make_failing;
   int max_ticks = 1000;
   double time_tolerance = 1e-9;                                   ///< [s] per-tick clock advance
-  /// Heap allocations a Read + Write pair may make: 0 for anything that talks to hardware. A
-  /// simulator whose physics step allocates states its measured figure here, so it cannot grow
-  /// unnoticed.
-  long allocations_per_tick = 0;
 };
 
 class RobotContractTest : public ::testing::TestWithParam<RobotContractCase> {};
