@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 #include "engine/core/config_error.h"
 #include "engine/sim/urdf_loader.h"
@@ -83,6 +85,9 @@ TEST(WorldTest, MultibodyLinkVelocitiesFollowTheJointRate) {
   for (int i = 0; i < 200; ++i) world.Step();
   const double qd = world.JointVelocities(id)[0];
   ASSERT_GT(std::abs(qd), 0.1);
+  EXPECT_EQ(world.JointVelocity(id, 0), qd);
+  EXPECT_EQ(world.JointPosition(id, 0), world.JointPositions(id)[0]);
+  EXPECT_THROW(static_cast<void>(world.JointPosition(id, 1)), std::out_of_range);
   const Eigen::Vector3d w = world.LinkAngularVelocity(id, 1);
   EXPECT_TRUE(w.isApprox(Eigen::Vector3d(qd, 0, 0), 1e-9)) << w.transpose();
   // the COM moves on a circle about the hinge (0, 0, 1): v = w x r
@@ -150,6 +155,39 @@ TEST(WorldTest, BoxComesToRestOnTheGround) {
   double normal = 0.0;
   for (const ContactPoint& c : world.Contacts(id, -1)) normal += c.normal_force;
   EXPECT_NEAR(normal, 0.3 * 9.81, 0.03);
+}
+
+TEST(WorldTest, ForEachContactVisitsThePointsContactsReturnsInTheSameOrder) {
+  World world;
+  world.AddGroundPlane(0.0);
+  const std::string box =
+      "<robot name=\"box\"><link name=\"box\">" + Inertial(0.3, "0 0 0", 1e-4, 2e-4, 3e-4) +
+      "<collision><geometry><box size=\"0.05 0.08 0.03\"/></geometry></collision></link></robot>";
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0, 0, 0.1);
+  const int id = world.AddModel(LoadUrdfString(box, "box.urdf"), X);
+  for (int i = 0; i < 500; ++i) world.Step();
+  const std::vector<ContactPoint> listed = world.Contacts(id, -1);
+  ASSERT_GE(listed.size(), 3u);
+  size_t n = 0;
+  world.ForEachContact(id, -1, [&](const ContactPoint& c) {
+    ASSERT_LT(n, listed.size());
+    EXPECT_EQ(c.link_a, listed[n].link_a);
+    EXPECT_EQ(c.p_W_on_a, listed[n].p_W_on_a);
+    EXPECT_EQ(c.normal_force, listed[n].normal_force);
+    EXPECT_EQ(c.friction_force_W, listed[n].friction_force_W);
+    ++n;
+  });
+  EXPECT_EQ(n, listed.size());
+  // the other way round: the same points seen from the ground (normal and friction reversed)
+  n = 0;
+  world.ForEachContact(-1, id, [&](const ContactPoint& c) {
+    ASSERT_LT(n, listed.size());
+    EXPECT_EQ(c.body_a, -1);
+    EXPECT_EQ(c.normal_W, Eigen::Vector3d(-listed[n].normal_W));
+    ++n;
+  });
+  EXPECT_EQ(n, listed.size());
 }
 
 TEST(WorldTest, RunawayVelocityMarksTheWorldFailedInsteadOfCrashing) {
