@@ -8,25 +8,25 @@ openings:
   provenance:
     source: slipsim gridsearch --object ID
     seed: 1
-    commit: 4b7ff33
-    date: 2026-12-17
+    commit: 8345365
+    date: 2026-12-17T08:36:01Z
   objects:
-    train_a: {open_units: 5, time_to_90_s: 5.619, time_to_180_s: 5.814}
-    train_b: {open_units: 9, time_to_90_s: 3.621, time_to_180_s: 3.857}
-    object_3: {open_units: 8, time_to_90_s: 6.361, time_to_180_s: null}
-    object_4: {open_units: 11, time_to_90_s: 1.548, time_to_180_s: null}
-    object_5: {open_units: 8, time_to_90_s: 3.828, time_to_180_s: null}
-    object_6: {open_units: 12, time_to_90_s: 0.448, time_to_180_s: 0.66}
-    object_7: {open_units: 7, time_to_90_s: 4.197, time_to_180_s: null}
-    object_8: {open_units: 9, time_to_90_s: 1.969, time_to_180_s: null}
+    train_a: {open_units: 5, time_to_90_s: 4.69, time_to_180_s: 4.89}
+    train_b: {open_units: 9, time_to_90_s: 2.25, time_to_180_s: 2.48}
+    object_3: {open_units: 8, time_to_90_s: 6.46, time_to_180_s: null}
+    object_4: {open_units: 11, time_to_90_s: 1.07, time_to_180_s: null}
+    object_5: {open_units: 8, time_to_90_s: 2.66, time_to_180_s: null}
+    object_6: {open_units: 11, time_to_90_s: 6.3, time_to_180_s: null}
+    object_7: {open_units: 7, time_to_90_s: 6, time_to_180_s: null}
+    object_8: {open_units: 9, time_to_90_s: 2.65, time_to_180_s: null}
 lookahead:
-  # the dpm_stopper's l (close when the prediction v[l] reaches the target), chosen by the sweep
-  # l = 0..19 on the training objects (its trial count was not recorded); the paper's l = 19 suited
-  # its robot's much longer loop latency (this simulator's is about 40 ms)
+  # the dpm_stopper's l (close when the prediction v[l] reaches the target): the l with the smallest
+  # mean |offset| over the training objects in the sweep l = 0..19
   dpm_stopper: 2
   chosen_on: [train_a, train_b]
+  trials: 3
   provenance:
-    source: slipsim evaluate --lookahead-sweep --objects train_a,train_b --target-deg 90
+    source: slipsim evaluate --lookahead-sweep --objects train_a,train_b --trials 3 --target-deg 90
     seed: 1
-    commit: b1c7011
-    date: 2026-12-14
+    commit: 8345365
+    date: 2026-12-17T08:36:01Z

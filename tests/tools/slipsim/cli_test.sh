@@ -125,12 +125,13 @@ check "a sensor-based run is not marked oracle" python3 -c 'import json,sys; d=j
 "$slipsim" evaluate --controller oracle_stopper --objects object_6 --trials 2 --max-duration-s 4 --json -j 1 >"$tmp/e1.json" 2>/dev/null
 check "evaluate exit 0" test $? -eq 0
 "$slipsim" evaluate --controller oracle_stopper --objects object_6 --trials 2 --max-duration-s 4 --json -j 2 >"$tmp/e2.json" 2>/dev/null
-check "evaluate independent of the thread count" python3 - "$tmp/e1.json" "$tmp/e2.json" <<'PY'
-import json, sys
-a, b = (json.load(open(f)) for f in sys.argv[1:])
+check "evaluate independent of the thread count" python3 - "$tmp/e1.json" "$tmp/e2.json" "$root/assets/calibration/calibration.yaml" <<'PY'
+import json, sys, yaml
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+calibrated = yaml.safe_load(open(sys.argv[3]))["openings"]["objects"]["object_6"]["open_units"]
 ca, cb = a["objects"][0]["controllers"][0], b["objects"][0]["controllers"][0]
 assert ca["offsets_deg"] == cb["offsets_deg"] and len(ca["offsets_deg"]) == 2, (ca, cb)
-assert ca["oracle"] is True and a["objects"][0]["opening_units"] == 12
+assert ca["oracle"] is True and a["objects"][0]["opening_units"] == calibrated
 PY
 
 # bench: a missing model is one line and exit 2; the same seeds give the same results (oracle, short)
