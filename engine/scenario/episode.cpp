@@ -25,9 +25,10 @@ const Observation& Episode::observation() const {
 }
 
 bool Episode::Start() {
-  const auto t0 = std::chrono::steady_clock::now();
-  // connect first: the robot describes its limits once connected
+  // connect first: the robot describes its limits once connected (building a simulated robot is
+  // set-up, not part of the episode's wall time)
   robot_.Connect();
+  const auto t0 = std::chrono::steady_clock::now();
   loop_ = std::make_unique<ControlLoop>(robot_);
   const IoStatus status = loop_->Start(*controller_);
   wall_seconds_ += Since(t0);
