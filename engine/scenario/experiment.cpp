@@ -40,8 +40,11 @@ void Experiment::Reset(uint64_t seed) {
   robot.rig.seed = seed;
   robot.oracle = controller_->Info().reads_oracle;
   episode_.reset();
+  faulty_.reset();
   robot_ = std::make_unique<SimRobot>(robot);
-  episode_ = std::make_unique<Episode>(*robot_, *controller_, config_.events, config_.target);
+  if (config_.faults) faulty_ = std::make_unique<FaultInjectingRobot>(*robot_, *config_.faults);
+  RobotInterface& loop_robot = faulty_ ? static_cast<RobotInterface&>(*faulty_) : *robot_;
+  episode_ = std::make_unique<Episode>(loop_robot, *controller_, config_.events, config_.target);
   episode_->AddObserver(*this);
   record_.clear();
   record_.reserve(static_cast<std::size_t>(robot.duration * robot.tick_rate_hz) + 2);

@@ -16,6 +16,7 @@
 
 #include "engine/core/control_loop.h"
 #include "engine/core/controller_registry.h"
+#include "engine/core/fault_injecting_robot.h"
 #include "engine/scenario/episode.h"
 #include "engine/sim/sim_robot.h"
 
@@ -30,6 +31,7 @@ struct ExperimentConfig {
   ControllerParams params;                 // its parameters
   double target = 90.0 * M_PI / 180.0;     // [rad] the goal angle the offset is measured from
   std::vector<ExperimentEvent> events;     // in time order
+  std::optional<FaultPlan> faults;         // injected between the robot and the loop; none = the plain robot
 };
 
 /// One control tick of record (ground truth and what the controller published).
@@ -108,6 +110,7 @@ class Experiment final : private EpisodeObserver {
   ExperimentConfig config_;
   const ControllerRegistry& registry_;
   std::unique_ptr<SimRobot> robot_;
+  std::unique_ptr<FaultInjectingRobot> faulty_;  // wraps robot_ when the config has faults
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Episode> episode_;
   std::vector<ExperimentSample> record_;

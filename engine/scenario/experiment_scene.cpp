@@ -63,6 +63,7 @@ ExperimentConfig ExperimentConfigFromScene(const SceneConfig& scene) {
   if (c.controller == "dpm_stopper") c.params.Offer("lookahead", std::to_string(ActiveCalibration().lookahead));
   c.target = e.target;
   for (const SceneEvent& ev : scene.events) c.events.push_back({ev.time, ev.target, ev.params});
+  c.faults = scene.faults;
   return c;
 }
 

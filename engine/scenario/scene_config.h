@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/fault_injecting_robot.h"
 #include "engine/sim/arm_servo.h"
 #include "engine/sim/world_config.h"
 
@@ -104,6 +105,7 @@ struct SceneConfig {
   std::optional<ControllerSceneConfig> controller;    // with an experiment: the controller it runs
   std::vector<SceneEvent> events;                     // with an experiment: timed changes
   std::vector<std::string> metrics;                   // with an experiment: metrics to report (empty = all)
+  std::optional<FaultPlan> faults;                    // with an experiment: faults injected into its robot
 };
 
 /// Reads a scene file. Unknown keys, wrong types, bad values and files that do not resolve

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <utility>
 
 #include "engine/config/yaml_document.h"
 #include "engine/config/yaml_reader.h"
@@ -179,6 +181,35 @@ std::vector<std::string> ReadMetrics(const SceneReader& r, const YAML::Node& n) 
   return out;
 }
 
+// the faults injected into an experiment's robot; times in the robot's clock, within the episode
+FaultPlan ReadFaults(const SceneReader& r, const YAML::Node& n, double duration) {
+  r.CheckMap(n, "faults", {"stale_state_s", "stale_state_reads", "drop_tactile_s", "drop_tactile_reads",
+                           "protective_stop_s", "gripper_fault_s", "gripper_fault_code"});
+  FaultPlan p;
+  const Range in_episode{0.0, duration};
+  const int kMaxReads = std::numeric_limits<int>::max();
+  if (n["stale_state_s"]) p.stale_state_at = r.Number(n["stale_state_s"], "stale_state_s", in_episode);
+  if (n["stale_state_reads"]) p.stale_state_reads = r.Integer(n["stale_state_reads"], "stale_state_reads", 1, kMaxReads);
+  if (n["drop_tactile_s"]) p.drop_tactile_at = r.Number(n["drop_tactile_s"], "drop_tactile_s", in_episode);
+  if (n["drop_tactile_reads"])
+    p.drop_tactile_reads = r.Integer(n["drop_tactile_reads"], "drop_tactile_reads", 1, kMaxReads);
+  if (n["protective_stop_s"]) p.protective_stop_at = r.Number(n["protective_stop_s"], "protective_stop_s", in_episode);
+  if (n["gripper_fault_s"]) p.gripper_fault_at = r.Number(n["gripper_fault_s"], "gripper_fault_s", in_episode);
+  if (n["gripper_fault_code"])
+    p.gripper_fault = static_cast<std::uint8_t>(r.Integer(n["gripper_fault_code"], "gripper_fault_code", 1, 255));
+  // a count or a code without its fault's time does nothing: say so rather than ignore it
+  const std::pair<const char*, const char*> needs[] = {{"stale_state_reads", "stale_state_s"},
+                                                       {"drop_tactile_reads", "drop_tactile_s"},
+                                                       {"gripper_fault_code", "gripper_fault_s"}};
+  for (const auto& [key, time_key] : needs)
+    if (n[key] && !n[time_key])
+      r.Fail(n[key], key, std::string("has no effect without ") + time_key, std::string("add ") + time_key);
+  if (p.stale_state_at < 0.0 && p.drop_tactile_at < 0.0 && p.protective_stop_at < 0.0 && p.gripper_fault_at < 0.0)
+    r.Fail(n, "faults", "no fault is scheduled",
+           "give one of stale_state_s, drop_tactile_s, protective_stop_s, gripper_fault_s");
+  return p;
+}
+
 // --set a.b.c=value: the value (YAML syntax) replaces or adds the key in the file's tree
 void ApplyOverride(YAML::Node root, const std::string& file, const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -254,7 +285,7 @@ SceneConfig LoadScene(const std::string& file, const std::vector<std::string>& o
   const YAML::Node root = tree;
   SceneReader r(file);
   r.CheckMap(root, "scene", {"format", "name", "description", "seed", "duration_s", "world", "arm", "gripper", "objects",
-                       "slip", "experiment", "controller", "events", "metrics"});
+                       "slip", "experiment", "controller", "events", "metrics", "faults"});
   const std::string format = r.Text(root, "format", "");
   if (format != kFormat) r.Fail(root["format"], "format", "unsupported format '" + format + "'", std::string("expected ") + kFormat);
 
@@ -338,9 +369,10 @@ SceneConfig LoadScene(const std::string& file, const std::vector<std::string>& o
     s.controller = ReadController(r, r.Required(root, "scene", "controller"));
     if (root["events"]) s.events = ReadEvents(r, root["events"], s.experiment->duration);
     if (root["metrics"]) s.metrics = ReadMetrics(r, root["metrics"]);
+    if (root["faults"]) s.faults = ReadFaults(r, root["faults"], s.experiment->duration);
   } else {
-    for (const char* key : {"controller", "events", "metrics"})
-      if (root[key]) r.Fail(root[key], key, "only a controlled experiment has a controller, events and metrics",
+    for (const char* key : {"controller", "events", "metrics", "faults"})
+      if (root[key]) r.Fail(root[key], key, "only a controlled experiment has a controller, events, metrics and faults",
                             "add an 'experiment' block");
   }
   return s;

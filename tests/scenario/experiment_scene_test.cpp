@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "controllers/builtin_controllers.h"
 #include "engine/core/config_error.h"
 #include "engine/scenario/calibration.h"
@@ -145,6 +147,98 @@ TEST_F(ExperimentSceneTest, EventsChangeTheTargetWhileRunning) {
   EXPECT_NEAR(m.target, M_PI / 4, 1e-9);
   EXPECT_NEAR(m.offset, m.final_angle - M_PI / 4, 1e-12);
   EXPECT_TRUE(m.oracle);
+}
+
+TEST_F(ExperimentSceneTest, ReadsTheFaultsBlockWithTimesInSeconds) {
+  const std::string ctl = "controller: {name: timed_stopper}\n";
+  const SceneConfig none = LoadScene(Scene(ctl));
+  EXPECT_FALSE(none.faults);
+  EXPECT_FALSE(ExperimentConfigFromScene(none).faults);
+  const SceneConfig s = LoadScene(Scene(ctl + "faults:\n  stale_state_s: 1.25\n  stale_state_reads: 4\n"
+                                             "  drop_tactile_s: 2\n  protective_stop_s: 3.5\n"
+                                             "  gripper_fault_s: 4\n  gripper_fault_code: 0x0B\n"));
+  ASSERT_TRUE(s.faults);
+  EXPECT_DOUBLE_EQ(s.faults->stale_state_at, 1.25);
+  EXPECT_EQ(s.faults->stale_state_reads, 4);
+  EXPECT_DOUBLE_EQ(s.faults->drop_tactile_at, 2.0);
+  EXPECT_EQ(s.faults->drop_tactile_reads, std::numeric_limits<int>::max());  // until the end
+  EXPECT_DOUBLE_EQ(s.faults->protective_stop_at, 3.5);
+  EXPECT_DOUBLE_EQ(s.faults->gripper_fault_at, 4.0);
+  EXPECT_EQ(s.faults->gripper_fault, 0x0B);
+  const ExperimentConfig c = ExperimentConfigFromScene(s);
+  ASSERT_TRUE(c.faults);
+  EXPECT_DOUBLE_EQ(c.faults->protective_stop_at, 3.5);
+  // --set adds the block to a scene without one
+  const SceneConfig set = LoadScene(Scene(ctl), {"faults.protective_stop_s=2.0"});
+  ASSERT_TRUE(set.faults);
+  EXPECT_DOUBLE_EQ(set.faults->protective_stop_at, 2.0);
+  EXPECT_LT(set.faults->gripper_fault_at, 0.0);
+}
+
+TEST_F(ExperimentSceneTest, FaultErrorsAreOneClearLine) {
+  const std::string ctl = "controller: {name: timed_stopper}\n";
+  EXPECT_EQ(Error(ctl + "faults:\n  stop_s: 1\n").rfind("FILE:7: key 'stop_s': unknown key in 'faults'", 0), 0u);
+  EXPECT_NE(Error(ctl + "faults: {protective_stop_s: 11}\n").find("key 'protective_stop_s': value 11"),
+            std::string::npos);
+  EXPECT_NE(Error(ctl + "faults: {gripper_fault_s: -1}\n").find("key 'gripper_fault_s'"), std::string::npos);
+  EXPECT_NE(Error(ctl + "faults: {stale_state_s: x}\n").find("key 'stale_state_s': not a number"), std::string::npos);
+  EXPECT_NE(Error(ctl + "faults: {gripper_fault_s: 1, gripper_fault_code: 0}\n").find("key 'gripper_fault_code'"),
+            std::string::npos);
+  EXPECT_NE(Error(ctl + "faults: {drop_tactile_reads: 3}\n").find("has no effect without drop_tactile_s"),
+            std::string::npos);
+  EXPECT_NE(Error(ctl + "faults: {}\n").find("no fault is scheduled"), std::string::npos);
+  EXPECT_NE(Error(ctl, {"faults.protective_stop_s=[1]"}).find("key 'protective_stop_s'"), std::string::npos);
+  const std::string plain = dir_.Write("p.yaml", "format: slipsim-scene-1\nfaults: {protective_stop_s: 1}\n");
+  try {
+    LoadScene(plain);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'faults': only a controlled experiment"), std::string::npos) << e.what();
+  }
+}
+
+// a scene's fault ends the run failed on the first control tick at or after it, with the loop's reason
+ExperimentMetrics RunWithFault(const std::string& file, const std::string& fault) {
+  Experiment e(ExperimentConfigFromScene(LoadScene(file, {fault})), BuiltinControllers());
+  return e.Run();
+}
+
+TEST_F(ExperimentSceneTest, AProtectiveStopEndsTheRunFailedWithinOneTick) {
+  const std::string file = Scene("  duration_s: 3\ncontroller: {name: timed_stopper}\n");
+  const ExperimentMetrics m = RunWithFault(file, "faults.protective_stop_s=1.2");
+  EXPECT_TRUE(m.failed);
+  EXPECT_EQ(m.failure, "protective stop of the arm at t = 1.200 s");
+  EXPECT_GE(m.duration, 1.2 - 1e-9);
+  EXPECT_LE(m.duration, 1.2 + 0.01 + 1e-9);  // one control tick at 100 Hz
+}
+
+TEST_F(ExperimentSceneTest, AGripperFaultEndsTheRunFailedWithinOneTick) {
+  // the code in the file, the time from --set (applied to the tree before it is read)
+  const std::string file =
+      Scene("  duration_s: 3\ncontroller: {name: timed_stopper}\nfaults: {gripper_fault_code: 0x0B}\n");
+  const ExperimentMetrics m = RunWithFault(file, "faults.gripper_fault_s=0.735");
+  EXPECT_TRUE(m.failed);
+  EXPECT_NE(m.failure.find("gripper fault gFLT = 0x0B at t = "), std::string::npos) << m.failure;
+  EXPECT_GE(m.duration, 0.735 - 1e-9);
+  EXPECT_LE(m.duration, 0.735 + 0.01 + 1e-9);
+}
+
+TEST_F(ExperimentSceneTest, AStaleRobotStateEndsTheRunFailed) {
+  const std::string file = Scene("  duration_s: 3\ncontroller: {name: timed_stopper}\n");
+  const ExperimentMetrics m = RunWithFault(file, "faults.stale_state_s=0.5");
+  EXPECT_TRUE(m.failed);
+  EXPECT_NE(m.failure.find("stale robot state"), std::string::npos) << m.failure;
+  EXPECT_LT(m.duration, 1.0);
+}
+
+TEST_F(ExperimentSceneTest, TheBundledFaultSceneStopsTheArmAtItsTime) {
+  const SceneConfig s = LoadScene(std::string(SLIP_SOURCE_DIR) + "/scenes/faults/faults_protective_stop.yaml");
+  ASSERT_TRUE(s.faults);
+  Experiment e(ExperimentConfigFromScene(s), BuiltinControllers());
+  const ExperimentMetrics m = e.Run();
+  EXPECT_TRUE(m.failed);
+  EXPECT_EQ(m.failure, "protective stop of the arm at t = 1.500 s");
+  EXPECT_NEAR(m.duration, 1.5, 0.01 + 1e-9);
 }
 
 }  // namespace

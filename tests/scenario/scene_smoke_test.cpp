@@ -39,9 +39,16 @@ TEST(SceneSmokeTest, EverySceneRunsAFewSimulatedSeconds) {
       c.robot.duration = std::min(c.robot.duration, 2.0);
       Experiment e(c, BuiltinControllers());
       const ExperimentMetrics m = e.Run();
+      EXPECT_TRUE(std::isfinite(m.final_angle));
+      if (c.faults) {
+        // a fault scene shows its fault within the smoke run: the episode ends failed with the reason
+        EXPECT_TRUE(m.failed);
+        EXPECT_FALSE(m.failure.empty());
+        EXPECT_LT(m.duration, c.robot.duration);
+        continue;
+      }
       EXPECT_FALSE(m.failed) << m.failure;
       EXPECT_NEAR(m.duration, c.robot.duration, 1e-9);
-      EXPECT_TRUE(std::isfinite(m.final_angle));
       continue;
     }
     if (config.slip) {
