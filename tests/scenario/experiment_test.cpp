@@ -108,5 +108,33 @@ TEST(ExperimentTest, SameSeedSameRecord) {
   for (size_t i = 0; i < a.record().size(); ++i) EXPECT_EQ(a.record()[i].angle, b.record()[i].angle);
 }
 
+TEST(ExperimentTest, FaultsRunTheRobotBehindTheInjector) {
+  GraspAndHold* made = nullptr;
+  const ControllerRegistry registry = TestRegistry(&made);
+  Experiment plain(TrainB(0.5), registry);
+  plain.Run();
+  // a plan with nothing due passes every observation through: the same record, bit for bit
+  ExperimentConfig idle = TrainB(0.5);
+  idle.faults = FaultPlan{};
+  Experiment wrapped(idle, registry);
+  const ExperimentMetrics mw = wrapped.Run();
+  EXPECT_FALSE(mw.failed) << mw.failure;
+  ASSERT_EQ(wrapped.record().size(), plain.record().size());
+  for (size_t i = 0; i < plain.record().size(); ++i) EXPECT_EQ(wrapped.record()[i].angle, plain.record()[i].angle);
+  // a protective stop ends it on the first tick at or after its time, also after a Reset
+  ExperimentConfig stop = TrainB(0.5);
+  stop.faults = FaultPlan{};
+  stop.faults->protective_stop_at = 0.305;
+  Experiment e(stop, registry);
+  for (int run = 0; run < 2; ++run) {
+    if (run == 1) e.Reset(1);
+    const ExperimentMetrics m = e.Run();
+    EXPECT_TRUE(m.failed);
+    EXPECT_EQ(m.failure, "protective stop of the arm at t = 0.310 s");
+    EXPECT_NEAR(m.duration, 0.31, 1e-9);
+    EXPECT_LT(made->last_.time, 0.305);  // the controller never saw the stopped observation
+  }
+}
+
 }  // namespace
 }  // namespace slip
