@@ -125,8 +125,9 @@ DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, 
   bool sloped = false;
   double t0 = 0.0;
   DpmLabel start;  // label and truth at the slope command, minus the slope
-  // stall windows: the first starts once the wrist has turned the slope (at 1 rad/s, plus two UR cycles)
-  double window_start_time = std::abs(c.slope) + 0.02, window_start_angle = 0.0;
+  // stall windows: the first starts once the wrist has turned the slope (at the robot's slope rate,
+  // plus two UR cycles)
+  double window_start_time = std::abs(c.slope) / robot.Describe().tool_rotation_rate + 0.02, window_start_angle = 0.0;
   bool window_open = false;
   for (;;) {
     const bool more = episode.Tick();

@@ -305,7 +305,7 @@ void CompleteObject(RobotModel& m, const ContactSidecar* sidecar, const ObjectDe
   if (!(mat.patch_length > 0.0 && mat.patch_width > 0.0))
     ThrowConfigError({sidecar_file, 0, "link", body_name}, "no contact patch",
                      "give patch_length_mm and patch_width_mm > 0, or leave them out to have them inferred");
-  if (mat.spinning_friction <= 0.0 && mat.patch_length > 0.0 && mat.patch_width > 0.0)
+  if (mat.spinning_friction <= 0.0)
     mat.spinning_friction = mat.lateral_friction * RectangleMeanRadius(mat.patch_width, mat.patch_length);
   if (infer("deformable")) o.deformable = mat.deformable;
   infer("description");
