@@ -145,6 +145,12 @@ bool HasParam(const StopController& c, const std::string& key) {
 
 }  // namespace
 
+StopController ControllerAsRun(const StopController& controller, const StopObject& object) {
+  StopController c = controller;
+  if (c.name == "timed_stopper" && !HasParam(c, "close_after_s")) c.params.emplace_back("close_after_s", Text(object.close_after, 4));
+  return c;
+}
+
 StopStats SummarizeStopTrials(const std::vector<StopTrial>& all, const std::vector<char>& slips) {
   StopStats s;
   for (const StopTrial& t : all) {
@@ -217,9 +223,8 @@ StopEvaluationResult EvaluateStopping(const StopEvaluationConfig& opt, const Con
   r.trials.resize(static_cast<size_t>(runs));
   Parallel(runs, r.threads, [&](int i) {
     const StopObject& o = r.objects[i / (n_c * opt.trials)];
-    StopController c = controllers[(i / opt.trials) % n_c];
+    const StopController c = ControllerAsRun(controllers[(i / opt.trials) % n_c], o);
     const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i % opt.trials);
-    if (c.name == "timed_stopper" && !HasParam(c, "close_after_s")) c.params.emplace_back("close_after_s", Text(o.close_after, 4));
     r.trials[i] = RunTrial(TrialConfig(o, c, opt, seed, opt.tilt_jitter), registry, opt.target, opt.settle);
   }, "trials", progress);
 

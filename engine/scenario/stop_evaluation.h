@@ -91,4 +91,8 @@ StopEvaluationResult EvaluateStopping(const StopEvaluationConfig& config, const 
 /// Statistics over the trials whose seed slips (`slips[i]`); the others are counted, not averaged.
 StopStats SummarizeStopTrials(const std::vector<StopTrial>& trials, const std::vector<char>& slips);
 
+/// The controller as its trials on `object` run it: the timed stopper gets the object's calibrated
+/// close_after_s unless its parameters give one.
+StopController ControllerAsRun(const StopController& controller, const StopObject& object);
+
 }  // namespace slip

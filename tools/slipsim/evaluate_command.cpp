@@ -177,9 +177,7 @@ void Evaluate(const Options& opt) {
       nlohmann::json jc = StatsJson(stats[oi][ci]);
       jc["controller"] = controllers[ci].label;
       nlohmann::json params = nlohmann::json::object();
-      for (const auto& [k, v] : controllers[ci].params) params[k] = v;
-      if (controllers[ci].name == "timed_stopper" && !params.contains("close_after_s"))
-        params["close_after_s"] = fmt::format("{:.4f}", o.close_after);
+      for (const auto& [k, v] : ControllerAsRun(controllers[ci], o).params) params[k] = v;
       jc["params"] = params;
       jc["oracle"] = controllers[ci].oracle;
       if (controllers[ci].oracle) jc["oracle_notice"] = kOracleNotice;
