@@ -1,0 +1,3 @@
+slip_add_test(slip_hw_ur_tests unit
+  SOURCES rtde_protocol_test.cpp
+  LIBS slip_hw_ur)
