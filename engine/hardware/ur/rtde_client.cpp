@@ -228,9 +228,8 @@ RtdeClient::Receive RtdeClient::ReceiveData(double* values, double timeout_s) no
     }
     const double left = SecondsLeft(deadline);
     if (left <= 0.0) {
-      char detail[64];
-      std::snprintf(detail, sizeof(detail), "within %.3f s", timeout_s);
-      Fail("no data package", detail);
+      std::snprintf(error_, sizeof(error_), "rtde %s:%u: no data package within %.3f s", host_.c_str(), port_,
+                    timeout_s);
       return Receive::kTimeout;
     }
     const std::ptrdiff_t n = stream_.ReadSome(reframer_.space(), reframer_.space_size(), left);

@@ -1,3 +1,3 @@
 slip_add_test(slip_hw_ur_tests unit
-  SOURCES rtde_protocol_test.cpp
+  SOURCES rtde_protocol_test.cpp ur_arm_link_test.cpp
   LIBS slip_hw_ur)
