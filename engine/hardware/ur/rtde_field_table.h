@@ -1,7 +1,7 @@
 #pragma once
-// The RTDE fields of a CB3 UR5 (3.15) by name: what a setup request may ask for, with its type. Every
-// field the UR RTDE guide lists for CB3, plus those URCL's table knows that such a controller serves.
-// Unknown names are NOT_FOUND.
+// The RTDE fields by name, with their types: what a setup request may ask for. Every field the UR RTDE
+// guide lists for CB3, plus the rest of URCL's name-to-type table (e-Series fields too), so that the
+// default recipes of UR's Python client, URCL and ur_rtde are all served. Unknown names are NOT_FOUND.
 
 #include <optional>
 #include <string_view>
