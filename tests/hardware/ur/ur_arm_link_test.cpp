@@ -12,6 +12,7 @@
 
 #include "engine/hardware/ur/ur_script_sender.h"
 #include "engine/hardware/ur/ur_sim_server.h"
+#include "tests/support/allocation_counter.h"
 
 namespace slip::hw {
 namespace {
@@ -28,6 +29,8 @@ class SimLoop {
     if (thread_.joinable()) thread_.join();
   }
   void Pause(bool paused) { paused_ = paused; }
+  /// Stops recording steps (so that the loop itself does not allocate).
+  void Record(bool record) { record_ = record; }
   std::vector<UrProgramStep> steps() {
     std::lock_guard<std::mutex> lock(mutex_);
     return steps_;
@@ -54,7 +57,7 @@ class SimLoop {
         }
         state_.timestamp += 0.008;
         state_.speed_scaling = 1.0;
-        steps_.push_back(step);
+        if (record_) steps_.push_back(step);
       }
       server_.PublishState(state_);
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -65,6 +68,7 @@ class SimLoop {
   std::thread thread_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> paused_{false};
+  std::atomic<bool> record_{true};
   std::mutex mutex_;
   UrArmState state_;
   std::vector<UrProgramStep> steps_;
@@ -167,6 +171,26 @@ TEST_F(UrArmLinkTest, MotionPowersOnUploadsTheProgramAndServos) {
   EXPECT_TRUE(saw_params);
   EXPECT_GE(server_->counters().motion_commands_executed, 30u);
   EXPECT_EQ(link.motion_commands_sent(), 30u);
+}
+
+TEST_F(UrArmLinkTest, TheSteadyPathDoesNotAllocate) {
+  UrArmLink link(LinkConfig(true));
+  link.Connect();
+  loop_->Record(false);
+  UrArmState s;
+  std::array<double, 6> q{0.0, -1.5, 1.2, -1.0, 0.1, 0.0};
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(link.WaitState(s, 1.0)) << link.failure_reason();
+    ASSERT_TRUE(link.SendMotion(UrMotion::kServoJ, q));
+  }
+  const long before = testing_support::Allocations();
+  for (int i = 0; i < 200; ++i) {
+    ASSERT_TRUE(link.WaitState(s, 1.0));
+    q[0] = 0.001 * i;
+    ASSERT_TRUE(link.SendMotion(i % 50 == 49 ? UrMotion::kHold : UrMotion::kServoJ, q));
+  }
+  // counts every thread: the link, and the server and its loop too
+  EXPECT_EQ(testing_support::Allocations() - before, 0);
 }
 
 TEST_F(UrArmLinkTest, StopCommandReachesTheProgram) {
