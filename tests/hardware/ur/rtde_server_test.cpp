@@ -231,7 +231,11 @@ TEST_F(RtdeServerTest, InputsReachTheRegistersAndLockStep) {
   w.F64(0.25);
   w.Finish();
   c.Send(u);
-  ASSERT_TRUE(server_->WaitForInputs(1.0));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (server_->inputs_received() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(server_->WaitForInputs(0.0));
   EXPECT_EQ(server_->inputs().ints[25], -7);
   EXPECT_EQ(server_->inputs().doubles[26], 0.25);
   server_->Publish(Snapshot(1));

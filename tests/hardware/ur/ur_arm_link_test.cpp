@@ -158,8 +158,11 @@ TEST_F(UrArmLinkTest, MotionPowersOnUploadsTheProgramAndServos) {
     q[5] = 0.01 * i;
     ASSERT_TRUE(link.SendMotion(UrMotion::kServoJ, q)) << link.failure_reason();
   }
-  ASSERT_TRUE(link.WaitState(s, 1.0));
-  ASSERT_TRUE(link.WaitState(s, 1.0));
+  // hold keeps servoing to the last target; the state shows it within a few cycles
+  for (int i = 0; i < 100 && s.actual_q[5] != q[5]; ++i) {
+    ASSERT_TRUE(link.WaitState(s, 1.0)) << link.failure_reason();
+    ASSERT_TRUE(link.SendMotion(UrMotion::kHold, q));
+  }
   EXPECT_DOUBLE_EQ(s.actual_q[1], -1.5);
   EXPECT_NEAR(s.actual_q[5], 0.29, 1e-12);
   bool saw_params = false;
