@@ -1,3 +1,9 @@
 slip_add_test(slip_hw_robotiq_tests unit
   SOURCES modbus_rtu_frame_test.cpp robotiq_modbus_link_test.cpp robotiq_register_codec_test.cpp
   LIBS slip_hw_robotiq)
+# Debian's python3-pymodbus (an independent Modbus implementation) as the master of our server
+slip_add_test(slip_hw_robotiq_pymodbus_tests unit
+  SOURCES robotiq_modbus_pymodbus_test.cpp
+  LIBS slip_hw_robotiq)
+target_compile_definitions(slip_hw_robotiq_pymodbus_tests PRIVATE
+  SLIP_PYMODBUS_CLIENT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_client_check.py")
