@@ -8,6 +8,7 @@ add_library(slip_hw_robotiq
   robotiq_modbus_link.cpp
   robotiq_modbus_server.cpp
   robotiq_register_codec.cpp
+  robotiq_urcap_protocol.cpp
 )
 target_link_libraries(slip_hw_robotiq PUBLIC slip_hw_serial slip_core slip_options Threads::Threads
   PRIVATE PkgConfig::LIBMODBUS)

@@ -1,5 +1,6 @@
 slip_add_test(slip_hw_robotiq_tests unit
   SOURCES modbus_rtu_frame_test.cpp robotiq_modbus_link_test.cpp robotiq_register_codec_test.cpp
+    robotiq_urcap_protocol_test.cpp
   LIBS slip_hw_robotiq)
 # Debian's python3-pymodbus (an independent Modbus implementation) as the master of our server
 slip_add_test(slip_hw_robotiq_pymodbus_tests unit
