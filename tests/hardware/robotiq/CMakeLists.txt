@@ -8,3 +8,7 @@ slip_add_test(slip_hw_robotiq_pymodbus_tests unit
   LIBS slip_hw_robotiq)
 target_compile_definitions(slip_hw_robotiq_pymodbus_tests PRIVATE
   SLIP_PYMODBUS_CLIENT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/pymodbus_client_check.py")
+# the libFuzzer target, driven over a seeded corpus (clang builds the real fuzzer from the same file)
+slip_add_test(slip_hw_modbus_fuzz_tests unit
+  SOURCES modbus_fuzz_test.cpp modbus_fuzz.cpp
+  LIBS slip_hw_robotiq)
