@@ -12,3 +12,9 @@ add_library(slip_hw_robotiq
 )
 target_link_libraries(slip_hw_robotiq PUBLIC slip_hw_serial slip_core slip_options Threads::Threads
   PRIVATE PkgConfig::LIBMODBUS)
+# The URCap socket's link and server use the TCP helpers of engine/hardware/net (added before
+# this folder when present).
+if(TARGET slip_hw_net)
+  target_sources(slip_hw_robotiq PRIVATE robotiq_urcap_link.cpp robotiq_urcap_server.cpp)
+  target_link_libraries(slip_hw_robotiq PUBLIC slip_hw_net)
+endif()

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "engine/hardware/hardware_links.h"
+#include "engine/hardware/net/tcp_stream.h"
+#include "engine/hardware/robotiq/robotiq_urcap_protocol.h"
 
 namespace slip::hw {
 
@@ -34,14 +36,13 @@ class RobotiqUrcapLink : public GripperLink {
   const char* failure_reason() const noexcept override { return reason_.data(); }
 
  private:
-  bool Exchange(const char* request, std::size_t size, std::size_t expected_lines) noexcept;
-  void Fail(const char* what) noexcept;
+  bool SendAndAwaitAck(const char* line, std::size_t size, const char* what) noexcept;
+  void Fail(const char* what, const char* why) noexcept;
 
   RobotiqUrcapLinkConfig config_;
-  int fd_ = -1;
+  TcpStream stream_;
+  UrcapLineSplitter splitter_;
   bool failed_ = false;
-  std::array<char, 512> reply_{};
-  std::size_t reply_size_ = 0;
   std::array<char, 256> reason_{};
 };
 

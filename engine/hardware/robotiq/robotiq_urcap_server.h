@@ -6,11 +6,14 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "engine/hardware/net/tcp_listener.h"
+#include "engine/hardware/net/tcp_stream.h"
 #include "engine/hardware/robotiq/gripper_register_bank.h"
 
 namespace slip::hw {
@@ -44,15 +47,15 @@ class RobotiqUrcapServer {
 
  private:
   void AcceptLoop() noexcept;
-  void ServeClient(int fd) noexcept;
+  void ServeClient(TcpStream* stream) noexcept;
 
   GripperRegisterBank& bank_;
-  int listen_fd_ = -1;
+  TcpListener listener_;
   int port_ = 0;
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> connections_{0}, sets_{0}, gets_{0}, bad_lines_{0};
   std::mutex clients_mutex_;
-  std::vector<int> client_fds_;
+  std::vector<std::unique_ptr<TcpStream>> clients_;
   std::vector<std::thread> client_threads_;
   std::thread accept_thread_;
 };

@@ -12,3 +12,9 @@ target_compile_definitions(slip_hw_robotiq_pymodbus_tests PRIVATE
 slip_add_test(slip_hw_modbus_fuzz_tests unit
   SOURCES modbus_fuzz_test.cpp modbus_fuzz.cpp
   LIBS slip_hw_robotiq)
+# the URCap socket's link against its server (needs engine/hardware/net)
+if(TARGET slip_hw_net)
+  slip_add_test(slip_hw_robotiq_urcap_tests unit
+    SOURCES robotiq_urcap_link_test.cpp
+    LIBS slip_hw_robotiq)
+endif()
