@@ -5,3 +5,7 @@ slip_add_test(slip_hw_fingertips_tests unit
 slip_add_test(slip_hw_fingertip_fuzz_tests unit
   SOURCES fingertip_fuzz_test.cpp fingertip_fuzz.cpp
   LIBS slip_hw_fingertips)
+# counts every heap call of the program: a test executable of its own
+slip_add_test(slip_hw_fingertip_allocation_tests unit
+  SOURCES fingertip_link_allocation_test.cpp
+  LIBS slip_hw_fingertips)

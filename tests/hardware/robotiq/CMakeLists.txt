@@ -20,3 +20,7 @@ if(TARGET slip_hw_net)
     SOURCES robotiq_urcap_link_test.cpp
     LIBS slip_hw_robotiq)
 endif()
+# counts every heap call of the program: a test executable of its own
+slip_add_test(slip_hw_robotiq_allocation_tests unit
+  SOURCES robotiq_link_allocation_test.cpp
+  LIBS slip_hw_robotiq)
