@@ -34,6 +34,17 @@ class GripperRegisterBank {
   GripperBlock RequestBytes() const noexcept;
   /// Writes `size` request bytes from byte `offset`; bytes past the block are ignored.
   void WriteRequestBytes(std::size_t offset, const std::uint8_t* data, std::size_t size) noexcept;
+  /// Changes the request bytes in place under the lock (a read-modify-write no other client can
+  /// interleave): edit(GripperBlock&) returns true to keep the change (counted as one write).
+  template <class Edit>
+  bool EditRequestBytes(Edit&& edit) noexcept {
+    std::lock_guard<std::mutex> lock(mutex_);
+    GripperBlock next = request_;
+    if (!edit(next)) return false;
+    request_ = next;
+    ++request_writes_;
+    return true;
+  }
   /// The status bytes; counts one status read.
   GripperBlock ReadStatusBytes() noexcept;
   /// Status reads served so far.

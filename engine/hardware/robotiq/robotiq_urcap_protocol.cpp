@@ -170,20 +170,33 @@ UrcapLineError AnswerUrcapLine(std::string_view line, GripperRegisterBank& bank,
     return UrcapLineError::kNone;
   }
   if (verb != "SET") return UrcapLineError::kMalformed;
-  GripperBlock request = bank.RequestBytes();
-  int pairs = 0;
-  for (std::string_view name = NextWord(line); !name.empty(); name = NextWord(line)) {
-    if (!IsName(name)) return UrcapLineError::kMalformed;
-    const Field f = FieldOf(name);
-    if (f == Field::kNone || !Writable(f)) return UrcapLineError::kUnknownVariable;
-    int v = 0;
-    const UrcapLineError e = ParseValue(NextWord(line), v);
-    if (e != UrcapLineError::kNone) return e == UrcapLineError::kUnreadable ? UrcapLineError::kMalformed : e;
-    Write(f, v, request);
-    ++pairs;
-  }
-  if (pairs == 0 || capacity < 3) return UrcapLineError::kMalformed;
-  bank.WriteRequestBytes(0, request.data(), kRobotiqRegisterBytes);
+  if (capacity < 3) return UrcapLineError::kTooLong;
+  UrcapLineError error = UrcapLineError::kNone;
+  const bool applied = bank.EditRequestBytes([&](GripperBlock& request) {
+    int pairs = 0;
+    for (std::string_view name = NextWord(line); !name.empty(); name = NextWord(line)) {
+      if (!IsName(name)) {
+        error = UrcapLineError::kMalformed;
+        return false;
+      }
+      const Field f = FieldOf(name);
+      if (f == Field::kNone || !Writable(f)) {
+        error = UrcapLineError::kUnknownVariable;
+        return false;
+      }
+      int v = 0;
+      const UrcapLineError e = ParseValue(NextWord(line), v);
+      if (e != UrcapLineError::kNone) {
+        error = e == UrcapLineError::kUnreadable ? UrcapLineError::kMalformed : e;
+        return false;
+      }
+      Write(f, v, request);
+      ++pairs;
+    }
+    if (pairs == 0) error = UrcapLineError::kMalformed;
+    return pairs > 0;
+  });
+  if (!applied) return error;
   std::memcpy(out, "ack", 3);
   out_size = 3;
   return UrcapLineError::kNone;

@@ -30,16 +30,12 @@ RobotiqUrcapServer::~RobotiqUrcapServer() { Stop(); }
 void RobotiqUrcapServer::Stop() noexcept {
   stop_ = true;
   if (accept_thread_.joinable()) accept_thread_.join();
-  {
-    std::lock_guard<std::mutex> lock(clients_mutex_);
-    for (auto& c : clients_) {
-      if (c->is_open()) shutdown(c->fd(), SHUT_RDWR);  // wakes its thread
-    }
+  for (auto& c : clients_) {
+    if (c->stream.is_open()) shutdown(c->stream.fd(), SHUT_RDWR);  // wakes its thread
   }
-  for (auto& t : client_threads_) {
-    if (t.joinable()) t.join();
+  for (auto& c : clients_) {
+    if (c->thread.joinable()) c->thread.join();
   }
-  client_threads_.clear();
   clients_.clear();
   listener_.Close();
 }
@@ -50,22 +46,33 @@ UrcapServerCounters RobotiqUrcapServer::counters() const noexcept {
 
 void RobotiqUrcapServer::AcceptLoop() noexcept {
   while (!stop_.load()) {
+    // clients that left: join their threads, close their sockets
+    for (std::size_t i = 0; i < clients_.size();) {
+      if (clients_[i]->done.load()) {
+        clients_[i]->thread.join();
+        clients_.erase(clients_.begin() + static_cast<long>(i));
+      } else {
+        ++i;
+      }
+    }
     TcpStream s;
     if (!listener_.Accept(s, kPollS)) continue;
     try {
-      auto stream = std::make_unique<TcpStream>(std::move(s));
-      TcpStream* raw = stream.get();
-      std::lock_guard<std::mutex> lock(clients_mutex_);
-      clients_.push_back(std::move(stream));
-      client_threads_.emplace_back([this, raw] { ServeClient(raw); });
+      auto client = std::make_unique<Client>();
+      client->stream = std::move(s);
+      Client& c = *client;
+      clients_.push_back(std::move(client));
+      c.thread = std::thread([this, &c] { ServeClient(c); });
       ++connections_;
     } catch (...) {
-      // out of memory or threads: this client is dropped (its stream closes), the server goes on
+      // out of memory or threads: this client is dropped (its socket closes), the server goes on
+      if (!clients_.empty() && !clients_.back()->thread.joinable()) clients_.pop_back();
     }
   }
 }
 
-void RobotiqUrcapServer::ServeClient(TcpStream* stream) noexcept {
+void RobotiqUrcapServer::ServeClient(Client& client) noexcept {
+  TcpStream* stream = &client.stream;
   UrcapLineSplitter splitter;
   char in[512];
   char out[4096];
@@ -89,7 +96,7 @@ void RobotiqUrcapServer::ServeClient(TcpStream* stream) noexcept {
     // the answers to one read go out in one write (a client's batch of GETs reads them at once)
     if (used > 0 && !stream->WriteAll(out, used, kWriteTimeoutS)) break;
   }
-  stream->Close();
+  client.done = true;
 }
 
 }  // namespace slip::hw

@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -46,17 +45,21 @@ class RobotiqUrcapServer {
   void Stop() noexcept;
 
  private:
+  struct Client {
+    TcpStream stream;
+    std::atomic<bool> done{false};
+    std::thread thread;
+  };
+
   void AcceptLoop() noexcept;
-  void ServeClient(TcpStream* stream) noexcept;
+  void ServeClient(Client& client) noexcept;
 
   GripperRegisterBank& bank_;
   TcpListener listener_;
   int port_ = 0;
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> connections_{0}, sets_{0}, gets_{0}, bad_lines_{0};
-  std::mutex clients_mutex_;
-  std::vector<std::unique_ptr<TcpStream>> clients_;
-  std::vector<std::thread> client_threads_;
+  std::vector<std::unique_ptr<Client>> clients_;  // the accept thread's (Stop's once it ended)
   std::thread accept_thread_;
 };
 
