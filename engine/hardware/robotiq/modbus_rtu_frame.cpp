@@ -102,39 +102,61 @@ bool ApplyWrite(std::uint16_t start, std::size_t count, const std::uint8_t* data
 
 }  // namespace
 
+// CRC-16/MODBUS one byte at a time from a 256-entry table (the bitwise loop, precomputed).
+struct Crc16Table {
+  std::uint16_t v[256];
+  constexpr Crc16Table() : v() {
+    for (int i = 0; i < 256; ++i) {
+      auto crc = static_cast<std::uint16_t>(i);
+      for (int bit = 0; bit < 8; ++bit) {
+        crc = (crc & 1) ? static_cast<std::uint16_t>((crc >> 1) ^ 0xA001) : static_cast<std::uint16_t>(crc >> 1);
+      }
+      v[i] = crc;
+    }
+  }
+};
+constexpr Crc16Table kCrc16Table;
+
 std::uint16_t ModbusCrc16(const std::uint8_t* data, std::size_t size) noexcept {
   std::uint16_t crc = 0xFFFF;
   for (std::size_t i = 0; i < size; ++i) {
-    crc = static_cast<std::uint16_t>(crc ^ data[i]);
-    for (int bit = 0; bit < 8; ++bit) {
-      crc = (crc & 1) ? static_cast<std::uint16_t>((crc >> 1) ^ 0xA001) : static_cast<std::uint16_t>(crc >> 1);
-    }
+    crc = static_cast<std::uint16_t>((crc >> 8) ^ kCrc16Table.v[(crc ^ data[i]) & 0xFF]);
   }
   return crc;
 }
 
 void ModbusRequestFramer::Drop(std::size_t count) noexcept {
-  std::memmove(buffer_.data(), buffer_.data() + count, size_ - count);
+  begin_ += count;
   size_ -= count;
+  if (size_ == 0) begin_ = 0;
+}
+
+void ModbusRequestFramer::Append(std::uint8_t byte) noexcept {
+  if (begin_ + size_ == buffer_.size()) {  // room at the front only: move the bytes there
+    std::memmove(buffer_.data(), buffer_.data() + begin_, size_);
+    begin_ = 0;
+  }
+  buffer_[begin_ + size_++] = byte;
 }
 
 ModbusFrameEvent ModbusRequestFramer::Take(std::size_t size) noexcept {
-  std::memcpy(frame_.data(), buffer_.data(), size);
+  std::memcpy(frame_.data(), buffer_.data() + begin_, size);
   frame_size_ = size;
   Drop(size);
   return ModbusFrameEvent::kFrame;
 }
 
 ModbusFrameEvent ModbusRequestFramer::Step() noexcept {
-  const std::size_t need = FrameSize(buffer_.data(), size_);
+  const std::uint8_t* b = buffer_.data() + begin_;
+  const std::size_t need = FrameSize(b, size_);
   if (need == 0 || need == kUnknown) return ModbusFrameEvent::kNeedMore;
   if (need > kModbusMaxFrame) {
     Drop(1);
     return ModbusFrameEvent::kDropped;
   }
   if (size_ < need) return ModbusFrameEvent::kNeedMore;
-  const std::uint16_t crc = ModbusCrc16(buffer_.data(), need - 2);
-  if (buffer_[need - 2] != (crc & 0xFF) || buffer_[need - 1] != (crc >> 8)) {
+  const std::uint16_t crc = ModbusCrc16(b, need - 2);
+  if (b[need - 2] != (crc & 0xFF) || b[need - 1] != (crc >> 8)) {
     Drop(1);
     return ModbusFrameEvent::kDropped;
   }
@@ -151,7 +173,7 @@ ModbusFrameEvent ModbusRequestFramer::Feed(const std::uint8_t* data, std::size_t
       Drop(1);
       return ModbusFrameEvent::kDropped;
     }
-    buffer_[size_++] = data[consumed++];
+    Append(data[consumed++]);
     e = Step();
     if (e != ModbusFrameEvent::kNeedMore) return e;
   }
@@ -161,8 +183,9 @@ ModbusFrameEvent ModbusRequestFramer::Feed(const std::uint8_t* data, std::size_t
 ModbusFrameEvent ModbusRequestFramer::EndOfFrame() noexcept {
   if (size_ == 0) return ModbusFrameEvent::kNeedMore;
   if (size_ >= 4) {
-    const std::uint16_t crc = ModbusCrc16(buffer_.data(), size_ - 2);
-    if (buffer_[size_ - 2] == (crc & 0xFF) && buffer_[size_ - 1] == (crc >> 8)) return Take(size_);
+    const std::uint8_t* b = buffer_.data() + begin_;
+    const std::uint16_t crc = ModbusCrc16(b, size_ - 2);
+    if (b[size_ - 2] == (crc & 0xFF) && b[size_ - 1] == (crc >> 8)) return Take(size_);
   }
   Drop(1);
   return ModbusFrameEvent::kDropped;

@@ -42,8 +42,10 @@ class ModbusRequestFramer {
   ModbusFrameEvent Step() noexcept;
   ModbusFrameEvent Take(std::size_t size) noexcept;
   void Drop(std::size_t count) noexcept;
+  void Append(std::uint8_t byte) noexcept;
 
   std::array<std::uint8_t, kModbusMaxFrame> buffer_{};
+  std::size_t begin_ = 0;  // the buffered bytes are buffer_[begin_, begin_ + size_)
   std::size_t size_ = 0;
   std::array<std::uint8_t, kModbusMaxFrame> frame_{};
   std::size_t frame_size_ = 0;
