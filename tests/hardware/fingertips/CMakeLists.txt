@@ -1,5 +1,5 @@
 slip_add_test(slip_hw_fingertips_tests unit
-  SOURCES fingertip_protocol_test.cpp fingertip_link_test.cpp
+  SOURCES fingertip_link_test.cpp fingertip_protocol_test.cpp fingertip_stream_server_test.cpp
   LIBS slip_hw_fingertips)
 # the libFuzzer target, driven over a seeded corpus (clang builds the real fuzzer from the same file)
 slip_add_test(slip_hw_fingertip_fuzz_tests unit

@@ -1,6 +1,6 @@
 slip_add_test(slip_hw_robotiq_tests unit
-  SOURCES modbus_rtu_frame_test.cpp robotiq_modbus_link_test.cpp robotiq_register_codec_test.cpp
-    robotiq_urcap_protocol_test.cpp
+  SOURCES gripper_register_bank_test.cpp modbus_rtu_frame_test.cpp robotiq_modbus_link_test.cpp
+    robotiq_modbus_server_test.cpp robotiq_register_codec_test.cpp robotiq_urcap_protocol_test.cpp
   LIBS slip_hw_robotiq)
 # Debian's python3-pymodbus (an independent Modbus implementation) as the master of our server,
 # and as the slave of our link over a socat pseudo-terminal pair
@@ -14,10 +14,10 @@ target_compile_definitions(slip_hw_robotiq_pymodbus_tests PRIVATE
 slip_add_test(slip_hw_modbus_fuzz_tests unit
   SOURCES modbus_fuzz_test.cpp modbus_fuzz.cpp
   LIBS slip_hw_robotiq)
-# the URCap socket's link against its server (needs engine/hardware/net)
+# the URCap socket's link and server (need engine/hardware/net)
 if(TARGET slip_hw_net)
   slip_add_test(slip_hw_robotiq_urcap_tests unit
-    SOURCES robotiq_urcap_link_test.cpp
+    SOURCES robotiq_urcap_link_test.cpp robotiq_urcap_server_test.cpp
     LIBS slip_hw_robotiq)
 endif()
 # counts every heap call of the program: a test executable of its own

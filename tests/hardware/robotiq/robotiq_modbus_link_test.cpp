@@ -10,7 +10,6 @@
 
 #include "engine/hardware/robotiq/gripper_register_bank.h"
 #include "engine/hardware/robotiq/robotiq_modbus_server.h"
-#include "engine/hardware/serial/serial_port.h"
 
 namespace slip::hw {
 namespace {
@@ -97,31 +96,6 @@ TEST(RobotiqModbusLinkTest, ActivatesThenWritesAndReads) {
   EXPECT_EQ(server.counters().exceptions, 0u);
   EXPECT_EQ(server.counters().bad_frames, 0u);
   EXPECT_GE(server.counters().requests, 5u);
-}
-
-TEST(RobotiqModbusLinkTest, ServerSurvivesGarbageOnTheLine) {
-  GripperRegisterBank bank;
-  bank.SetStatus(Active());
-  RobotiqModbusServer server(bank);
-  {
-    SerialPort noise;
-    noise.Open(server.device_path());
-    // a corrupted close request, then bytes of no function at all
-    const std::uint8_t bad[] = {0x09, 0x10, 0x03, 0xE8, 0x00, 0x03, 0x06, 0x09, 0x00, 0x00, 0xFF, 0xFF, 0xFF, 0x42, 0x28,
-                                0xFF, 0x00, 0x55, 0xAA, 0x13, 0x37};
-    ASSERT_TRUE(noise.Write(bad, sizeof(bad), 1.0));
-    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-    while (server.counters().bad_frames < sizeof(bad) && std::chrono::steady_clock::now() < end) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-  }
-  EXPECT_EQ(server.counters().bad_frames, 21u);  // every byte dropped, nothing answered
-  EXPECT_EQ(server.counters().requests, 0u);
-  EXPECT_EQ(bank.request_writes(), 0u);
-  RobotiqModbusLink link(Config(server.device_path()));
-  link.Connect();
-  RobotiqGripperStatus out;
-  EXPECT_TRUE(link.ReadStatus(out)) << link.failure_reason();
 }
 
 TEST(RobotiqModbusLinkTest, AnActiveGripperIsNotReactivated) {

@@ -122,18 +122,6 @@ TEST(RobotiqUrcapLinkTest, AScriptStyleClientBesideTheLink) {
   EXPECT_EQ(server.counters().connections, 2u);
 }
 
-TEST(RobotiqUrcapLinkTest, ClientsComeAndGo) {
-  GripperRegisterBank bank;
-  bank.SetStatus(Active());
-  RobotiqUrcapServer server(bank, AnyPort());
-  for (int i = 0; i < 20; ++i) {
-    TcpStream s = TcpStream::Connect("127.0.0.1", static_cast<std::uint16_t>(server.port()), 1.0);
-    ASSERT_EQ(Exchange(s, "GET STA\n", 0.05), "STA 3\n");
-  }
-  EXPECT_EQ(server.counters().connections, 20u);
-  EXPECT_EQ(server.counters().gets, 20u);
-}
-
 TEST(RobotiqUrcapLinkTest, ServerGoneIsFalseWithOneLineReasonAndStaysFailed) {
   GripperRegisterBank bank;
   bank.SetStatus(Active());
