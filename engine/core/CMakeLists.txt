@@ -10,6 +10,7 @@ add_library(slip_core
   pivot_model.cpp
   robot_description.cpp
   robot_interface.cpp
+  rubber_pad_friction.cpp
   safety_filter.cpp
   tactile_baseline.cpp
   tool_rotation_servo.cpp

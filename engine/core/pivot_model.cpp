@@ -21,17 +21,47 @@ struct Dynamics {
   double limit;    // [N m] contacts * tau_max
   double viscous;     // [N m s/rad]
   double saturation;  // [rad/s], 0 = linear
+  const PivotParameters* p;  // mass, d, g, contacts and the pad law
+
+  // per-pad shear that keeps the COM on its circle: m |a_com - g| / contacts [N]; theta from upright,
+  // the COM at d (sin theta, cos theta) in the plane of rotation, gravity along -y
+  double PadShear(double theta, double omega, double alpha) const {
+    const double d = p->com_distance;
+    const double ax = d * (alpha * std::cos(theta) - omega * omega * std::sin(theta));
+    const double ay = d * (-alpha * std::sin(theta) - omega * omega * std::cos(theta));
+    return p->mass * std::hypot(ax, ay + p->gravity) / p->contacts;
+  }
+
+  // torsional friction of all pads [N m] (magnitude) in a state
+  double PadTorsion(double theta, double omega, double alpha, bool sticking) const {
+    const PivotPadContact& pad = *p->pad;
+    PadPatchLoad load;
+    load.normal_force = pad.normal_force;
+    load.tangential_load = PadShear(theta, omega, alpha);
+    load.spin_rate = omega;
+    load.sticking = sticking;
+    return p->contacts * pad.normal_force *
+           PadTorsionPerNewton(pad.rubber, pad.static_friction, pad.patch_mean_radius, load, pad.limit_surface);
+  }
 
   // angular acceleration while slipping with sign s (smooth in theta, omega)
   double Alpha(double theta, double omega, double s) const {
+    const double gravity = mgd * std::sin(theta);
+    if (p->pad && p->contacts > 0) {
+      // the pads' shear depends on theta'' itself: fixed point from the frictionless acceleration
+      double alpha = gravity / inertia;
+      for (int i = 0; i < 8; ++i) alpha = (gravity - s * PadTorsion(theta, omega, alpha, false)) / inertia;
+      return alpha;
+    }
     const double drag = saturation > 0.0 ? viscous * omega / (1.0 + std::abs(omega) / saturation) : viscous * omega;
-    return (mgd * std::sin(theta) - s * limit - drag) / inertia;
+    return (gravity - s * limit - drag) / inertia;
   }
 
   // regime at omega == 0: stick while the pads can hold gravity, else slip the way gravity pulls
   Regime AtRest(double theta) const {
     const double g = mgd * std::sin(theta);
-    if (std::abs(g) <= limit) return Regime::kStick;
+    const double hold = p->pad && p->contacts > 0 ? PadTorsion(theta, 0.0, 0.0, true) : limit;
+    if (std::abs(g) <= hold) return Regime::kStick;
     return g > 0.0 ? Regime::kSlipPositive : Regime::kSlipNegative;
   }
 
@@ -71,6 +101,15 @@ void CheckParameters(const PivotParameters& p) {
   Require(std::isfinite(p.viscous_saturation_speed) && p.viscous_saturation_speed >= 0.0,
           "viscous_saturation_speed must be >= 0 [rad/s]");
   Require(p.contacts >= 0, "contacts must be >= 0");
+  if (p.pad) {
+    CheckRubberPadFriction(p.pad->rubber);
+    Require(std::isfinite(p.pad->static_friction) && p.pad->static_friction > 0.0, "pad static_friction must be > 0");
+    Require(std::isfinite(p.pad->normal_force) && p.pad->normal_force > 0.0, "pad normal_force must be > 0 [N]");
+    Require(std::isfinite(p.pad->patch_mean_radius) && p.pad->patch_mean_radius > 0.0,
+            "pad patch_mean_radius must be > 0 [m]");
+    Require(p.torsional_limit_per_contact == 0.0 && p.viscous == 0.0 && p.viscous_saturation_speed == 0.0,
+            "with a pad law, torsional_limit_per_contact and the viscous terms must be 0 (the law gives them)");
+  }
   Require(std::isfinite(p.gravity) && p.gravity >= 0.0, "gravity must be >= 0 [m/s^2]");
 }
 
@@ -126,7 +165,7 @@ PivotTrajectory SimulatePivot(const PivotParameters& p, double theta0, double om
   Require(std::isfinite(theta0) && std::isfinite(omega0), "initial state must be finite");
 
   const Dynamics dyn{p.mass * p.gravity * p.com_distance, p.inertia_about_axis,
-                     p.contacts * p.torsional_limit_per_contact, p.viscous, p.viscous_saturation_speed};
+                     p.contacts * p.torsional_limit_per_contact, p.viscous, p.viscous_saturation_speed, &p};
 
   // uniform grid k * dt; the last sample lands exactly on duration
   long steps = static_cast<long>(std::ceil(duration / dt - 1e-9));

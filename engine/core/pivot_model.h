@@ -4,9 +4,23 @@
 // torsional friction at the pads, and the torsional friction limits of common pressure patches.
 // The equations: engine/README.md "Physics notes". Std only, no Bullet.
 
+#include <optional>
 #include <vector>
 
+#include "engine/core/rubber_pad_friction.h"
+
 namespace slip {
+
+/// The pads as the rig models them (rubber_pad_friction.h): each of the `contacts` pads presses with
+/// `normal_force` and carries an equal share of the force that holds the object on its circle,
+/// m (a_com - g), as its tangential load (the grasp point does not slide).
+struct PivotPadContact {
+  RubberPadFriction rubber;
+  double static_friction = 0.0;    ///< mu_s, pad x object [-], > 0
+  double normal_force = 0.0;       ///< N per pad [N], > 0
+  double patch_mean_radius = 0.0;  ///< r_mean of the patch [m], > 0
+  bool limit_surface = true;       ///< couple torsion to the tangential load
+};
 
 /// Physical parameters of the pivot. The gripper is fixed; the grasp axis is horizontal.
 /// mass and inertia_about_axis have no meaningful default and must be set.
@@ -20,6 +34,9 @@ struct PivotParameters {
   double viscous_saturation_speed = 0.0;
   int contacts = 2;                          ///< number of pads carrying torsional friction, >= 0
   double gravity = 9.81;                     ///< [m/s^2] g, >= 0
+  /// When set, the pads' rubber law replaces torsional_limit_per_contact and the viscous terms
+  /// (which must then be 0): static limit at rest, mu(v) while sliding, the limit-surface coupling.
+  std::optional<PivotPadContact> pad;
 };
 
 /// State of the pivot. theta is measured from upright, increasing in the direction gravity turns it:
@@ -61,6 +78,9 @@ double CriticalTorsionalLimit(const PivotParameters& p, double theta);
 /// Friction, with T = contacts * tau_max:
 /// - stick: omega == 0 and |m g d sin(theta)| <= T; the object stays where it is (tau_f = gravity torque);
 /// - slip: tau_f = sign(omega) T + viscous * omega.
+/// With `pad` set, T at rest is the static limit under the object's weight and while slipping
+/// tau_f = sign(omega) contacts N PadTorsionPerNewton(sliding at |omega|, f = m |a_com - g| / contacts),
+/// with a_com from theta'' itself (solved by fixed-point iteration inside each evaluation).
 /// Within a slip the equation is smooth and is integrated with classic RK4; the instant omega crosses
 /// zero is located inside the step (bisection on the step length), omega is set to exactly 0 there and
 /// the stick condition decides between sticking and slipping back, so there is no chattering. Starting

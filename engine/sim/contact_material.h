@@ -1,7 +1,10 @@
 #pragma once
 // Contact material of a link, read from the URDF's contact sidecar (see assets/README.md).
 
+#include <optional>
 #include <string>
+
+#include "engine/core/rubber_pad_friction.h"
 
 namespace slip {
 
@@ -16,6 +19,9 @@ struct ContactMaterial {
   double patch_width = 0.0;          // contact patch extent across it [m]
   bool deformable = false;           // soft object: softer contact, larger patch
   bool from_sidecar = false;         // set by the contact sidecar (else Bullet-like defaults)
+  /// The sliding law of this surface against its partner (breakaway and rate strengthening, see
+  /// rubber_pad_friction.h): given on the gripper's pads; an object's own block overrides the pads'.
+  std::optional<RubberPadFriction> rubber;
 };
 
 }  // namespace slip

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "engine/config/yaml_document.h"
 #include "engine/config/yaml_reader.h"
@@ -25,7 +26,7 @@ ContactMaterial ReadMaterial(const YamlReader& r, const std::string& link, const
   r.CheckMap(n, link,
                     {"lateral_friction", "spinning_friction_m", "rolling_friction_m", "restitution",
                      "contact_stiffness_n_per_m", "contact_damping_n_s_per_m", "patch_length_mm",
-                     "patch_width_mm", "deformable"});
+                     "patch_width_mm", "deformable", "rubber"});
   ContactMaterial m;
   m.lateral_friction = r.Number(n, "lateral_friction", m.lateral_friction, kNonNegative);
   m.spinning_friction = r.Number(n, "spinning_friction_m", m.spinning_friction, kNonNegative);
@@ -36,6 +37,17 @@ ContactMaterial ReadMaterial(const YamlReader& r, const std::string& link, const
   m.patch_length = r.Number(n, "patch_length_mm", 0.0, kNonNegative) * 1e-3;
   m.patch_width = r.Number(n, "patch_width_mm", 0.0, kNonNegative) * 1e-3;
   m.deformable = r.Bool(n, "deformable", m.deformable);
+  if (const YAML::Node rubber = n["rubber"]) {
+    r.CheckMap(rubber, link + ".rubber", {"kinetic_ratio", "rate_strengthening", "reference_slip_speed_mm_s"});
+    RubberPadFriction law;
+    const std::string section = link + ".rubber";
+    auto number = [&](const char* key, Range range) { return r.Number(r.Required(rubber, section, key), key, range); };
+    law.kinetic_ratio = number("kinetic_ratio", Range{0.0, 1.0, true});
+    law.rate_strengthening = number("rate_strengthening", kNonNegative);
+    law.reference_speed =
+        number("reference_slip_speed_mm_s", Range{0.0, std::numeric_limits<double>::infinity(), true}) * 1e-3;
+    m.rubber = law;
+  }
   m.from_sidecar = true;
   return m;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "engine/core/config_error.h"
 #include "engine/core/grasp_frame.h"
@@ -178,9 +179,15 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   const int pad_link = pad_joint < 0 ? pad_links_[0] : gripper_model->joints[pad_joint].parent;
   pad_friction_ = gripper_model->links[pad_link].material.lateral_friction;
   pivot_.friction = pad_friction_ * body.material.lateral_friction * config_.friction_scale;
-  pivot_.patch_mean_radius = RectangleMeanRadius(patch_w, patch_l);
-  pivot_.torsional_viscous = config_.torsional_viscous;
-  pivot_.viscous_saturation_speed = config_.viscous_saturation_speed;
+  // the sliding law: the config's, else the object's, else the pads', else the defaults
+  const ContactMaterial& pad_material = gripper_model->links[pad_link].material;
+  rubber_ = config_.rubber                ? *config_.rubber
+            : body.material.rubber        ? *body.material.rubber
+            : pad_material.rubber         ? *pad_material.rubber
+                                          : RubberPadFriction{};
+  CheckRubberPadFriction(rubber_);
+  pivot_.rubber = rubber_;
+  pivot_.limit_surface = config_.limit_surface;
   if (object->object->deformable || body.material.deformable) surface_ = config_.soft_surface;
   // the pad-object contact is rigid in Bullet: every compliance lives in the drive's series law
   auto rigid_contact = std::make_shared<RobotModel>(*object);
@@ -192,6 +199,11 @@ SlipRig::SlipRig(const SlipRigConfig& config)
   }
   object_ = rigid_contact;
   spinning_friction_ = object_->links[object_->root].material.spinning_friction;
+  // the torsion radius: the patch's r_mean, or what a sidecar's explicit spinning friction implies
+  // (Bullet's limit s_obj mu_pad N = mu N r)
+  pivot_.patch_mean_radius = spinning_friction_ > 0.0 && pivot_.friction > 0.0
+                                 ? spinning_friction_ * pad_friction_ / pivot_.friction
+                                 : RectangleMeanRadius(patch_w, patch_l);
 
   // fingers open, the object's grasp frame between the pad centres, upright
   std::vector<double> q(movable.size(), 0.0);
@@ -331,23 +343,21 @@ void SlipRig::DriveFingers() {
 }
 
 void SlipRig::ApplyContactTorsion() {
-  // the torsional limit of each pad, as Bullet's spinning friction (tau = s_obj mu_pad N):
-  //  - Coulomb over the patch, mu N r_mean, plus the rubber's rate-dependent part,
-  //    beta N omega / (1 + |omega| / omega_c), with omega the slip speed of the last step;
-  //  - both shrunk by the tangential load the pad already carries (ellipsoidal limit surface,
-  //    Xydas & Kao 1999): sqrt(1 - (f / mu N)^2).
-  // Inside the solver's friction row the limit can slow the slip down to sticking but never
-  // reverse it, so it is stable at any force.
-  double scale = 1.0;
-  for (int p = 0; p < 2 && config_.limit_surface; ++p) {
-    const double capacity = pivot_.friction * truth_.normal_force[p];
-    const double used = capacity > 0.0 ? std::min(1.0, tangential_force_[p] / capacity) : 0.0;
-    scale = std::min(scale, std::sqrt(1.0 - used * used));
+  // the torsional limit of the pads as Bullet's spinning friction (limit = s_obj mu_pad N per contact):
+  // the rubber law at the patches' state of the last step (sticking or sliding at its spin rate),
+  // the tighter of the two pads' limit-surface shares. Inside the solver's friction row the limit
+  // can slow the slip down to sticking but never reverse it, so the explicit rate term is stable.
+  double per_newton = std::numeric_limits<double>::infinity();  // [m]
+  for (int p = 0; p < 2; ++p) {
+    PadPatchLoad load;
+    load.normal_force = truth_.normal_force[p];
+    load.tangential_load = tangential_force_[p];
+    load.spin_rate = truth_.angular_velocity;
+    load.sticking = patch_sticking_;
+    per_newton = std::min(per_newton, PadTorsionPerNewton(rubber_, pivot_.friction, pivot_.patch_mean_radius,
+                                                          load, config_.limit_surface));
   }
-  const double omega = std::abs(truth_.angular_velocity);
-  const double saturation = config_.viscous_saturation_speed > 0.0 ? 1.0 + omega / config_.viscous_saturation_speed : 1.0;
-  const double viscous = config_.torsional_viscous * omega / saturation;  // [m]: per newton of normal force
-  world_->SetSpinningFriction(object_body_, object_->root, (spinning_friction_ + viscous / pad_friction_) * scale);
+  world_->SetSpinningFriction(object_body_, object_->root, per_newton / pad_friction_);
 }
 
 StepStatus SlipRig::Step() {
@@ -412,7 +422,9 @@ void SlipRig::UpdateTactileAndTruth() {
   truth_.label_angle = label_model_.Label(truth_.angle);
   const Eigen::Vector3d axis = world_->LinkPose(gripper_body_, pad_links_[1]).linear().col(2);
   truth_.angular_velocity = (w_obj - base_omega_).dot(axis);
+  patch_sticking_ = std::abs(truth_.angular_velocity) * pivot_.patch_mean_radius < config_.stick_speed;
   truth_.normal_force = normal;
+  truth_.tangential_force = tangential_force_;
   const Eigen::Isometry3d X_W_pads = X_WB * X_tool_pads_;
   truth_.slip_distance = (GraspFrameInWorld().translation() - X_W_pads.translation()).norm();
 }

@@ -7,18 +7,21 @@
 // Contact model (see README "Contact model"): each pad touches the object at one point on the
 // grasp axis (the pad's collision shape is a sphere whose apex is the pad centre), so Bullet's
 // manifold adds no torsion of its own; the torsional friction of the contact patch is solved
-// by Bullet's spinning-friction row with a limit per pad of mu N r_mean (the object's patch, a
-// uniform rectangle; coupled to the tangential load by an elliptic limit surface) plus a
-// rate-dependent rubber part beta N omega / (1 + |omega| / omega_c).
+// by Bullet's spinning-friction row, its limit set each step from the pads' rubber law
+// (engine/core/rubber_pad_friction.h): the static limit mu_s N r_mean while the patch sticks,
+// mu(v) N r_mean once it slides (breakaway to kappa mu_s, rising with the slip speed v), both
+// shrunk by the tangential load the pad carries (elliptic limit surface).
 
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/core/robot_description.h"
+#include "engine/core/rubber_pad_friction.h"
 #include "engine/core/ur_kinematics.h"
 #include "engine/sim/arm_servo.h"
 #include "engine/sim/grasp_angle_sensor.h"
@@ -45,11 +48,12 @@ struct SlipRigConfig {
   RobotiqGripperConfig gripper;
   PadComplianceConfig pad;
   SurfaceComplianceConfig soft_surface{0.0004, 10.0};  // deformable objects' skin (rigid ones: none)
-  // viscous torsion of the rubber pads, per pad: tau = beta N omega / (1 + |omega| / omega_c)
-  // (rate-dependent rubber friction that saturates with sliding speed)
-  double torsional_viscous = 0.17;         // beta [m s/rad]; with omega_c calibrated so the training
-                                           // objects turn 180 deg in 5.8 / 3.9 s (mean 4.8 s; paper: about 4 s)
-  double viscous_saturation_speed = 0.12;  // omega_c [rad/s]
+  /// The pads' sliding law; unset: the object's sidecar `rubber` block, else the gripper pads', else
+  /// RubberPadFriction's defaults.
+  std::optional<RubberPadFriction> rubber;
+  // the patch counts as sticking below this slip speed at its mean radius (the solver's creep while
+  // the friction row holds stays far below it) [m/s]
+  double stick_speed = 1e-4;
   TactileSettings tactile;
   AccelerometerLabelConfig label;
   uint64_t seed = 1;
@@ -62,6 +66,7 @@ struct SlipRigTruth {
   double label_angle = 0.0;                // accelerometer-model label [rad]
   double angular_velocity = 0.0;           // about the grasp axis, relative to the gripper [rad/s]
   std::array<double, 2> normal_force{};    // per pad [N]
+  std::array<double, 2> tangential_force{};  // shear each pad carries in its plane (friction) [N]
   double slip_distance = 0.0;              // grasp point moved along the pads [m]
 };
 
@@ -71,10 +76,10 @@ struct PivotQuantities {
   double com_distance = 0.0;               // COM from the grasp axis [m]
   double inertia_about_axis = 0.0;         // I_com + m d^2 about the grasp axis [kg m^2]
   double friction = 0.0;                   // combined pad x object Coulomb coefficient [-]
-  double patch_mean_radius = 0.0;          // r_mean of the object's contact patch [m]
-  double torsional_viscous = 0.0;          // beta [m s/rad]
-  double viscous_saturation_speed = 0.0;   // omega_c [rad/s]
-  /// Coulomb torsional limit of one pad at normal force N [N m] = friction * N * r_mean.
+  double patch_mean_radius = 0.0;          // r_mean of the object's contact patch (its torsion radius) [m]
+  RubberPadFriction rubber;                // the pads' law
+  bool limit_surface = true;               // torsion coupled to the tangential load
+  /// Static torsional limit of one pad at normal force N [N m] = friction * N * r_mean (no shear).
   double TorsionalLimit(double normal_force) const { return friction * normal_force * patch_mean_radius; }
 };
 
@@ -174,6 +179,8 @@ class SlipRig {
   SurfaceComplianceConfig surface_;        // the object's skin in series with the pads
   double spinning_friction_ = 0.0;         // the object's patch torsion length, uncoupled [m]
   double pad_friction_ = 1.0;              // the pads' Coulomb coefficient [-]
+  bool patch_sticking_ = true;             // the patches stick (static limit) rather than slide
+  RubberPadFriction rubber_;               // the sliding law in use
   std::array<double, 2> tangential_force_{};  // friction force each pad carries [N]
 };
 

@@ -194,6 +194,92 @@ TEST(PivotModelTest, RejectsNonPhysicalParameters) {
   EXPECT_THROW(SimulatePivot(p, 0.1, 0.0, 1.0, 1e-3), std::invalid_argument);
 }
 
+// Training B-like object (99 g, COM 55 mm off the axis) on two rubber pads at 1 N each
+PivotParameters PaddedObject(double normal_force) {
+  PivotParameters p;
+  p.mass = 0.099;
+  p.com_distance = 0.055;
+  p.inertia_about_axis = 5.164e-4;
+  p.contacts = 2;
+  PivotPadContact pad;
+  pad.static_friction = 0.7;
+  pad.normal_force = normal_force;
+  pad.patch_mean_radius = 0.0052;
+  p.pad = pad;
+  return p;
+}
+
+// the static hold of both pads at rest: 2 mu N r sqrt(1 - (m g / 2 mu N)^2)
+double StaticHold(const PivotParameters& p) {
+  const PivotPadContact& pad = *p.pad;
+  const double used = p.mass * p.gravity / 2.0 / (pad.static_friction * pad.normal_force);
+  return 2.0 * pad.static_friction * pad.normal_force * pad.patch_mean_radius * std::sqrt(1.0 - used * used);
+}
+
+TEST(PivotModelTest, PadLawHoldsBelowItsStaticLimitUnderTheWeightAndSlipsAbove) {
+  const PivotParameters p = PaddedObject(1.5);
+  const double critical = std::asin(StaticHold(p) / (p.mass * p.gravity * p.com_distance));  // [rad]
+  ASSERT_GT(critical, 5.0 * kDeg);
+  const PivotTrajectory hold = SimulatePivot(p, 0.98 * critical, 0.0, 1.0, 1e-3);
+  EXPECT_EQ(hold.Final().theta, 0.98 * critical);
+  EXPECT_TRUE(hold.sticking.back());
+  const PivotTrajectory slip = SimulatePivot(p, 1.02 * critical, 0.0, 1.0, 1e-3);
+  EXPECT_GT(slip.Final().theta, 1.02 * critical + 5.0 * kDeg);  // breakaway: the kinetic part is far lower
+}
+
+TEST(PivotModelTest, PadLawWithoutRateOrBreakawayOrCouplingIsCoulomb) {
+  PivotParameters pad = PaddedObject(1.0);
+  pad.pad->rubber.kinetic_ratio = 1.0;
+  pad.pad->rubber.rate_strengthening = 0.0;
+  pad.pad->limit_surface = false;
+  PivotParameters coulomb = pad;
+  coulomb.pad.reset();
+  coulomb.torsional_limit_per_contact = 0.7 * 1.0 * 0.0052;
+  const PivotTrajectory a = SimulatePivot(pad, 20.0 * kDeg, 0.0, 2.0, 1e-3);
+  const PivotTrajectory b = SimulatePivot(coulomb, 20.0 * kDeg, 0.0, 2.0, 1e-3);
+  ASSERT_EQ(a.theta.size(), b.theta.size());
+  for (std::size_t k = 0; k < a.theta.size(); ++k) EXPECT_NEAR(a.theta[k], b.theta[k], 1e-12);
+}
+
+TEST(PivotModelTest, PadLawDissipatesAndItsRateAndCouplingActTheRightWay) {
+  // Training B's grid-searched grip (3.5 N), breaking away just past its static limit
+  const PivotParameters p = PaddedObject(3.5);
+  const double start = 1.05 * std::asin(StaticHold(p) / (p.mass * p.gravity * p.com_distance));  // [rad]
+  const PivotTrajectory tr = SimulatePivot(p, start, 0.0, 8.0, 1e-3);
+  // friction only takes energy out while slipping
+  for (std::size_t k = 1; k < tr.times.size(); ++k)
+    EXPECT_LE(Energy(p, tr.theta[k], tr.omega[k]), Energy(p, tr.theta[k - 1], tr.omega[k - 1]) + 1e-12) << k;
+  const double t90 = tr.TimeToReach(kPi / 2.0);
+  ASSERT_TRUE(std::isfinite(t90));
+  // stronger rate dependence: slower; no coupling: the pads keep more torsion, also slower
+  PivotParameters stiffer = p;
+  stiffer.pad->rubber.rate_strengthening *= 2.0;
+  EXPECT_GT(SimulatePivot(stiffer, start, 0.0, 8.0, 1e-3).TimeToReach(kPi / 2.0), 1.5 * t90);
+  // (from 60 deg, where both break away at once)
+  PivotParameters uncoupled = p;
+  uncoupled.pad->limit_surface = false;
+  EXPECT_GT(SimulatePivot(uncoupled, 60.0 * kDeg, 0.0, 8.0, 1e-3).TimeToReach(kPi / 2.0),
+            SimulatePivot(p, 60.0 * kDeg, 0.0, 8.0, 1e-3).TimeToReach(kPi / 2.0));
+  // no free fall: under 150 deg/s anywhere between 30 and 170 deg
+  for (std::size_t k = 0; k < tr.times.size(); ++k) {
+    if (tr.theta[k] > 30.0 * kDeg && tr.theta[k] < 170.0 * kDeg) {
+      EXPECT_LT(tr.omega[k], 150.0 * kDeg) << tr.times[k];
+    }
+  }
+}
+
+TEST(PivotModelTest, RejectsAPadLawNextToAFixedLimit) {
+  PivotParameters p = PaddedObject(1.0);
+  p.torsional_limit_per_contact = 0.001;
+  EXPECT_THROW(SimulatePivot(p, 0.1, 0.0, 1.0, 1e-3), std::invalid_argument);
+  p = PaddedObject(1.0);
+  p.pad->normal_force = 0.0;
+  EXPECT_THROW(SimulatePivot(p, 0.1, 0.0, 1.0, 1e-3), std::invalid_argument);
+  p = PaddedObject(1.0);
+  p.pad->rubber.reference_speed = -1.0;
+  EXPECT_THROW(SimulatePivot(p, 0.1, 0.0, 1.0, 1e-3), std::invalid_argument);
+}
+
 TEST(PivotModelTest, PatchFormulas) {
   // mu 0.5, N 10 N, a 5 mm
   EXPECT_NEAR(TorsionalLimitUniformDisc(0.5, 10.0, 0.005), 2.0 / 3.0 * 0.025, 1e-15);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "engine/core/config_error.h"
@@ -27,7 +29,9 @@ SlipRigConfig RigFor(const std::string& object, double tilt) {
 // holds the object, squeezes with `force` per pad, lets go: the free pivot from rest at the tilt
 struct FreePivot {
   double time_to_90 = -1.0;   // [s] after release
+  double time_to_150 = -1.0;  // [s] after release
   double max_slip = 0.0;      // linear slip of the grasp point [m]
+  double worst_shear_error = 0.0;  // largest |sum of pad shear - m |a_com - g|| / (m g) while turning [-]
   PivotQuantities pivot;
   double force = 0.0;         // measured per pad at release [N]
 };
@@ -43,36 +47,54 @@ FreePivot RunFreePivot(SlipRigConfig config, double force, double seconds) {
   rig.HoldObject(false);
   const double t0 = rig.time();
   const double slip0 = rig.truth().slip_distance;
-  for (int i = 0; i < static_cast<int>(seconds / config.world.dt); ++i) {
+  const double dt = config.world.dt;
+  const int body = rig.object_body(), root = rig.object_model().root;
+  Eigen::Vector3d v_prev = rig.world().LinkComLinearVelocity(body, root);
+  const Eigen::Vector3d g = config.world.gravity;
+  for (int i = 0; i < static_cast<int>(seconds / dt); ++i) {
     EXPECT_EQ(rig.Step(), StepStatus::kOk);
-    out.max_slip = std::max(out.max_slip, std::abs(rig.truth().slip_distance - slip0));
-    if (out.time_to_90 < 0.0 && rig.truth().angle >= M_PI / 2) out.time_to_90 = rig.time() - t0;
+    const SlipRigTruth& t = rig.truth();
+    out.max_slip = std::max(out.max_slip, std::abs(t.slip_distance - slip0));
+    // the pads hold the COM on its path: their shear sums to m (a_com - g) in the pad plane
+    const Eigen::Vector3d v = rig.world().LinkComLinearVelocity(body, root);
+    const double carried = out.pivot.mass * ((v - v_prev) / dt - g).norm();
+    v_prev = v;
+    if (i > 20 && t.angle > 20.0 * kDeg && t.angle < 150.0 * kDeg)
+      out.worst_shear_error = std::max(out.worst_shear_error, std::abs(t.tangential_force[0] + t.tangential_force[1] - carried) /
+                                                                  (out.pivot.mass * g.norm()));
+    if (out.time_to_90 < 0.0 && t.angle >= M_PI / 2) out.time_to_90 = rig.time() - t0;
+    if (out.time_to_150 < 0.0 && t.angle >= 150.0 * kDeg) out.time_to_150 = rig.time() - t0;
   }
   return out;
 }
 
-double OdeTimeTo90(const FreePivot& sim, double tilt, double viscous, double saturation) {
+// the pivot ODE with the rig's own pad law at the measured normal force
+PivotTrajectory OdeOf(const FreePivot& sim, double tilt, double seconds) {
   PivotParameters p;
   p.mass = sim.pivot.mass;
   p.com_distance = sim.pivot.com_distance;
   p.inertia_about_axis = sim.pivot.inertia_about_axis;
-  p.torsional_limit_per_contact = sim.pivot.TorsionalLimit(sim.force);
-  p.viscous = 2.0 * viscous * sim.force;  // both pads
-  p.viscous_saturation_speed = saturation;
-  return SimulatePivot(p, tilt, 0.0, 10.0, 1e-4).TimeToReach(M_PI / 2);
+  PivotPadContact pad;
+  pad.rubber = sim.pivot.rubber;
+  pad.static_friction = sim.pivot.friction;
+  pad.normal_force = sim.force;
+  pad.patch_mean_radius = sim.pivot.patch_mean_radius;
+  pad.limit_surface = sim.pivot.limit_surface;
+  p.pad = pad;
+  return SimulatePivot(p, tilt, 0.0, seconds, 1e-4);
 }
 
 TEST(SlipRigTest, CoulombPivotFollowsTheOdeAtThreeGripForces) {
-  // rigid Training B, Coulomb torsion only (no viscous part, no limit-surface coupling)
+  // rigid Training B, Coulomb torsion only (no breakaway, no rate part, no limit-surface coupling)
   const double tilt = 30.0 * kDeg;
   SlipRigConfig config = RigFor("train_b", tilt);
-  config.torsional_viscous = 0.0;
+  config.rubber = RubberPadFriction{1.0, 0.0, 0.03};
   config.limit_surface = false;
   // critical force at 30 deg: m g d sin(30 deg) / (2 mu r_mean) = 3.7 N
   for (double force : {2.0, 2.7, 3.3}) {
     const FreePivot sim = RunFreePivot(config, force, 3.0);
     EXPECT_NEAR(sim.force, force, 0.02 * force);
-    const double ode = OdeTimeTo90(sim, tilt, 0.0, 0.0);
+    const double ode = OdeOf(sim, tilt, 3.0).TimeToReach(M_PI / 2);
     ASSERT_GT(sim.time_to_90, 0.0) << "force " << force;
     EXPECT_NEAR(sim.time_to_90 / ode, 1.0, 0.05) << "force " << force << " N: sim " << sim.time_to_90
                                                  << " s, ODE " << ode << " s";
@@ -80,17 +102,26 @@ TEST(SlipRigTest, CoulombPivotFollowsTheOdeAtThreeGripForces) {
   }
 }
 
-TEST(SlipRigTest, ViscousPivotFollowsTheOde) {
-  // the calibrated rubber model: Coulomb + saturating viscous torsion
+TEST(SlipRigTest, DefaultModelFollowsItsOdeAtThreeGripForces) {
+  // the model every experiment runs: breakaway, rate-strengthening rubber, limit-surface coupling
   const double tilt = 30.0 * kDeg;
-  SlipRigConfig config = RigFor("train_b", tilt);
-  config.limit_surface = false;
-  for (double force : {1.0, 1.2, 1.4}) {
-    const FreePivot sim = RunFreePivot(config, force, 10.0);
-    const double ode = OdeTimeTo90(sim, tilt, config.torsional_viscous, config.viscous_saturation_speed);
-    ASSERT_GT(sim.time_to_90, 0.0) << "force " << force;
-    EXPECT_NEAR(sim.time_to_90 / ode, 1.0, 0.05) << "force " << force << " N: sim " << sim.time_to_90
-                                                 << " s, ODE " << ode << " s";
+  const SlipRigConfig config = RigFor("train_b", tilt);
+  // the static hold at 30 deg under the weight needs about 2.3 N per pad: all three break away
+  for (double force : {1.8, 2.0, 2.2}) {
+    const FreePivot sim = RunFreePivot(config, force, 8.0);
+    EXPECT_NEAR(sim.force, force, 0.02 * force);
+    const PivotTrajectory ode = OdeOf(sim, tilt, 8.0);
+    ASSERT_GT(sim.time_to_150, 0.0) << "force " << force;
+    EXPECT_NEAR(sim.time_to_90 / ode.TimeToReach(M_PI / 2), 1.0, 0.05)
+        << "force " << force << " N: sim " << sim.time_to_90 << " s, ODE " << ode.TimeToReach(M_PI / 2) << " s";
+    EXPECT_NEAR(sim.time_to_150 / ode.TimeToReach(150.0 * kDeg), 1.0, 0.05)
+        << "force " << force << " N: sim " << sim.time_to_150 << " s, ODE " << ode.TimeToReach(150.0 * kDeg) << " s";
+    EXPECT_LT(sim.max_slip, 5e-3);
+    EXPECT_LT(sim.worst_shear_error, 0.05) << "force " << force;  // the pads carry weight and inertia
+    RecordProperty(fmt::format("at_{:.1f}_N", force),
+                   fmt::format("t90 sim {:.3f} ODE {:.3f} s; t150 sim {:.3f} ODE {:.3f} s; shear error {:.3f} m g",
+                               sim.time_to_90, ode.TimeToReach(M_PI / 2), sim.time_to_150,
+                               ode.TimeToReach(150.0 * kDeg), sim.worst_shear_error));
   }
 }
 

@@ -35,6 +35,12 @@ std::string WriteSidecar(const Sidecar& sidecar) {
     out += "    patch_length_mm: " + Fixed(m.patch_length_mm, 1) + "\n";
     out += "    patch_width_mm: " + Fixed(m.patch_width_mm, 1) + "\n";
     out += std::string("    deformable: ") + Bool(m.deformable) + "\n";
+    if (m.rubber_kinetic_ratio) {
+      out += "    rubber:\n";
+      out += "      kinetic_ratio: " + Fixed(*m.rubber_kinetic_ratio, 3) + "\n";
+      out += "      rate_strengthening: " + Fixed(m.rubber_rate_strengthening, 3) + "\n";
+      out += "      reference_slip_speed_mm_s: " + Fixed(m.rubber_reference_slip_speed_mm_s, 3) + "\n";
+    }
   }
   if (sidecar.object) {
     const SidecarObject& o = *sidecar.object;

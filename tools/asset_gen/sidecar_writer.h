@@ -18,6 +18,10 @@ struct SidecarMaterial {
   double patch_length_mm = 0.0;  // along the object's long axis / the pad's length
   double patch_width_mm = 0.0;
   bool deformable = false;
+  // the sliding law of the pair (pads): breakaway ratio, strengthening per e-fold, v0
+  std::optional<double> rubber_kinetic_ratio;              // [-]
+  double rubber_rate_strengthening = 0.0;                  // [-]
+  double rubber_reference_slip_speed_mm_s = 0.0;           // [mm/s]
 };
 
 struct SidecarObject {

@@ -25,7 +25,10 @@ nlohmann::json PivotJson(const PivotQuantities& p, double normal_force) {
           {"inertia_about_grasp_axis_kg_m2", p.inertia_about_axis},
           {"friction_combined", p.friction},
           {"patch_mean_radius_m", p.patch_mean_radius},
-          {"torsional_viscous_m_s_per_rad", p.torsional_viscous},
+          {"kinetic_ratio", p.rubber.kinetic_ratio},
+          {"rate_strengthening", p.rubber.rate_strengthening},
+          {"reference_slip_speed_m_s", p.rubber.reference_speed},
+          {"limit_surface", p.limit_surface},
           {"torsional_limit_per_pad_n_m", p.TorsionalLimit(normal_force)},
           {"gravity_torque_max_n_m", p.mass * 9.81 * p.com_distance}};
 }
@@ -83,9 +86,10 @@ void PrintSlipResult(const SlipResult& r, const SlipRigConfig& rig, const SlipPr
              r.force_at_slope[1], r.validated ? "yes" : "no");
   const PivotQuantities& q = r.pivot;
   fmt::print("model: m {:.4f} kg, d {:.4f} m, I_axis {:.3e} kg m^2, mu {:.3f}, r_mean {:.2f} mm, "
-             "tau_max/pad {:.4f} N m at {:.2f} N, m g d {:.4f} N m, beta {:.4f} m s\n",
+             "static tau_max/pad {:.4f} N m at {:.2f} N, m g d {:.4f} N m; rubber: kappa {:.2f}, c {:.2f}, v0 {:.1f} mm/s\n",
              q.mass, q.com_distance, q.inertia_about_axis, q.friction, q.patch_mean_radius * 1e3,
-             q.TorsionalLimit(n_mean), n_mean, q.mass * 9.81 * q.com_distance, q.torsional_viscous);
+             q.TorsionalLimit(n_mean), n_mean, q.mass * 9.81 * q.com_distance, q.rubber.kinetic_ratio,
+             q.rubber.rate_strengthening, q.rubber.reference_speed * 1e3);
   for (size_t i = 0; i < r.samples.size(); i += 50)
     fmt::print("  t {:6.2f} s  angle {:8.2f} deg\n", r.samples[i].time, r.samples[i].angle * kRadToDeg);
   fmt::print("trajectory hash {:016x}\n", SlipTrajectoryHash(r));

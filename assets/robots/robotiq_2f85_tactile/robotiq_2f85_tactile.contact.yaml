@@ -13,6 +13,10 @@ links:
     patch_length_mm: 37.5
     patch_width_mm: 22.0
     deformable: true
+    rubber:
+      kinetic_ratio: 0.400
+      rate_strengthening: 6.500
+      reference_slip_speed_mm_s: 30.000
   right_pad:
     lateral_friction: 1.00
     spinning_friction_m: 0.000000
@@ -23,3 +27,7 @@ links:
     patch_length_mm: 37.5
     patch_width_mm: 22.0
     deformable: true
+    rubber:
+      kinetic_ratio: 0.400
+      rate_strengthening: 6.500
+      reference_slip_speed_mm_s: 30.000
