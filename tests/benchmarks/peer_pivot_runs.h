@@ -1,0 +1,55 @@
+#pragma once
+// The pinch pivot run the same way on three models: the MuJoCo peer, slipsim's rig (SlipRig, force
+// mode) and the pivot ODE (SimulatePivot). This file is the one place the peer benchmark uses the
+// rig's and the ODE's API.
+
+#include <string>
+
+#include "engine/core/pivot_model.h"
+#include "engine/sim/slip_rig.h"
+#include "tests/benchmarks/mujoco_pinch_pivot.h"
+
+namespace slip {
+
+/// The task every model runs: hold the object (no gravity) while the pads press with the grip
+/// force, release it, let it turn for slip_seconds.
+struct PeerTask {
+  std::string object = "train_b";  // bundled id or URDF path
+  double tilt = 0.0;               // start angle from upright [rad]
+  double hold_seconds = 0.4;       // [s]
+  double slip_seconds = 8.0;       // after release [s]
+};
+
+/// One model's free pivot, times from the release.
+struct PivotRun {
+  double t90 = -1.0;               // to 90 deg [s]; -1 = not reached
+  double t150 = -1.0;              // to 150 deg [s]; -1 = not reached
+  double normal_force = 0.0;       // mean per pad at the release [N] (the ODE: the commanded one)
+  double simulated_seconds = 0.0;  // of the timed loop [s]
+  double wall_seconds = 0.0;       // wall time of the timed stepping loop (after the release) [s]
+  double RealTimeFactor() const { return wall_seconds > 0.0 ? simulated_seconds / wall_seconds : 0.0; }
+};
+
+/// The rig's configuration for the task: the object at its tilt, 1 kHz, tactile on (always).
+SlipRigConfig PeerRigConfig(const PeerTask& task);
+
+/// The peer's spec for the task, from the same object URDF and the rig's gripper URDF and world.
+PinchPeerSpec PeerSpec(const PeerTask& task);
+
+/// The rig's pivot quantities for the task (what the ODE takes).
+PivotQuantities PeerPivotQuantities(const PeerTask& task);
+
+/// The pivot ODE at a per-pad grip force: Coulomb torsion of both pads, plus the rig's viscous
+/// rubber torsion when `viscous`.
+PivotParameters PeerOdeParameters(const PivotQuantities& q, double force, bool viscous);
+
+PivotRun RunMujocoPivot(const PinchPeerSpec& spec, const PeerTask& task, double force);
+PivotRun RunRigPivot(const PeerTask& task, double force);
+PivotRun RunOdePivot(const PivotQuantities& q, const PeerTask& task, double force, bool viscous);
+
+/// The largest per-pad force [N] at which the ODE (with the rig's laws) still turns past 150 deg
+/// within the task's slip time, so every model turns at it and below: a bisection to 1e-4 relative.
+/// (The Coulomb breakaway is higher, but there the rig's viscous torsion turns it too slowly.)
+double OdeSlipForce(const PivotQuantities& q, const PeerTask& task);
+
+}  // namespace slip

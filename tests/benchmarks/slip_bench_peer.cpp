@@ -1,0 +1,213 @@
+// The pinch pivot on three models side by side, in one run on one machine (README "MuJoCo peer"):
+// the MuJoCo peer, slipsim's slip rig (tactile on, force mode) and the pivot ODE, for Training B
+// from the paper's start slope at three grip forces around the force where the ODE just slips.
+// Prints t90 / t150 and each simulator's speed (x real time of its stepping loop), then Google
+// Benchmark timings of one 1 kHz step of each.
+//
+//   slip_bench_peer [--json FILE] [--skip-step-benchmarks] [--benchmark_* flags]
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/scenario/slip_procedure.h"
+#include "tests/benchmarks/peer_pivot_runs.h"
+
+namespace slip {
+namespace {
+
+constexpr double kFactors[] = {0.9, 0.95, 1.0};  // of the ODE's slip force
+constexpr double kBenchFactor = 0.95;           // the step benchmarks' grip
+
+PeerTask Task() {
+  PeerTask task;
+  task.tilt = SlipProcedureConfig{}.slope;
+  return task;
+}
+
+// the step benchmarks' grip, computed once
+double BenchForce() {
+  static const double force = kBenchFactor * OdeSlipForce(PeerPivotQuantities(Task()), Task());
+  return force;
+}
+
+// one 1 kHz step, from the release on (the object turns, then swings about hanging down)
+void BM_MujocoPeerStep(benchmark::State& state) {
+  const PeerTask task = Task();
+  MujocoPinchPivot peer(PeerSpec(task));
+  peer.HoldObject(true);
+  peer.CommandForce(BenchForce());
+  for (int i = 0; i < 400; ++i) peer.Step();
+  peer.HoldObject(false);
+  for (auto _ : state) peer.Step();
+  state.counters["real_time_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * peer.spec().dt, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MujocoPeerStep)->Unit(benchmark::kMicrosecond);
+
+void BM_SlipRigPeerStep(benchmark::State& state) {
+  const SlipRigConfig config = PeerRigConfig(Task());
+  SlipRig rig(config);
+  rig.HoldObject(true);
+  rig.CommandGripperForce(BenchForce());
+  for (int i = 0; i < 400; ++i) rig.Step();
+  rig.HoldObject(false);
+  for (auto _ : state) benchmark::DoNotOptimize(rig.Step());
+  state.counters["real_time_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SlipRigPeerStep)->Unit(benchmark::kMicrosecond);
+
+// the console reporter, keeping each benchmark's time per step for the JSON
+class KeepingReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (!r.error_occurred && r.run_type == Run::RT_Iteration)
+        step_us[r.benchmark_name()] = r.GetAdjustedRealTime();  // the unit is microseconds
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> step_us;
+};
+
+nlohmann::json RunJson(const PivotRun& r, bool timed) {
+  nlohmann::json j = {{"t90_s", r.t90 >= 0.0 ? nlohmann::json(r.t90) : nlohmann::json()},
+                      {"t150_s", r.t150 >= 0.0 ? nlohmann::json(r.t150) : nlohmann::json()},
+                      {"normal_force_n", r.normal_force}};
+  if (timed) {
+    j["simulated_s"] = r.simulated_seconds;
+    j["wall_s"] = r.wall_seconds;
+    j["real_time_factor"] = r.RealTimeFactor();
+  }
+  return j;
+}
+
+std::string Time(double t) {
+  char b[32];
+  if (t < 0.0) return "   never";
+  std::snprintf(b, sizeof b, "%8.3f", t);
+  return b;
+}
+
+void PrintRow(const char* model, const PivotRun& r, bool timed) {
+  std::printf("           %-12s %7.3f %s %s", model, r.normal_force, Time(r.t90).c_str(), Time(r.t150).c_str());
+  if (timed) std::printf(" %10.1f", r.RealTimeFactor());
+  std::printf("\n");
+}
+
+int Usage(const char* problem) {
+  std::fprintf(stderr, "slip_bench_peer: %s\nusage: slip_bench_peer [--json FILE] [--skip-step-benchmarks] "
+                       "[--benchmark_* flags]\n", problem);
+  return 2;
+}
+
+int Main(int argc, char** argv) {
+  std::string json_file;
+  bool step_benchmarks = true;
+  std::vector<char*> bench_args{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--json") {
+      if (i + 1 >= argc) return Usage("--json needs a file name");
+      json_file = argv[++i];
+    } else if (a == "--skip-step-benchmarks") {
+      step_benchmarks = false;
+    } else if (a.rfind("--benchmark_", 0) == 0) {
+      bench_args.push_back(argv[i]);
+    } else if (a == "--help" || a == "-h") {
+      std::printf("usage: slip_bench_peer [--json FILE] [--skip-step-benchmarks] [--benchmark_* flags]\n");
+      return 0;
+    } else {
+      return Usage(("unknown argument '" + a + "'").c_str());
+    }
+  }
+
+  const PeerTask task = Task();
+  const PinchPeerSpec spec = PeerSpec(task);
+  const PivotQuantities q = PeerPivotQuantities(task);
+  const double slip_force = OdeSlipForce(q, task);
+  std::printf("Pinch pivot, three models, one run: %s from %.1f deg, held %.1f s (no gravity), then %.1f s free; "
+              "1 kHz; %s; %u hardware threads\n",
+              task.object.c_str(), task.tilt * 180.0 / M_PI, task.hold_seconds, task.slip_seconds,
+              MujocoVersion().c_str(), std::thread::hardware_concurrency());
+  std::printf("object: m %.4f kg, COM %.1f mm from the grasp axis, I %.4g kg m^2 about it; pads: mu %.2f, patch "
+              "r_mean %.2f mm -> MuJoCo torsion %.3f mm\n",
+              q.mass, q.com_distance * 1e3, q.inertia_about_axis, spec.friction, spec.patch_mean_radius * 1e3,
+              spec.TorsionalFriction() * 1e3);
+  std::printf("F*: the largest grip per pad at which the ODE (rig's laws) turns past 150 deg within %.1f s = %.4f N\n",
+              task.slip_seconds, slip_force);
+  std::printf("%-10s %-12s %7s %8s %8s %10s\n", "grip", "model", "N [N]", "t90 [s]", "t150 [s]", "x realtime");
+
+  nlohmann::json out;
+  out["task"] = {{"object", task.object},          {"tilt_deg", task.tilt * 180.0 / M_PI},
+                 {"hold_s", task.hold_seconds},     {"slip_s", task.slip_seconds},
+                 {"dt_s", spec.dt},                 {"mujoco", MujocoVersion()},
+                 {"hardware_threads", std::thread::hardware_concurrency()}};
+  out["quantities"] = {{"mass_kg", q.mass},
+                       {"com_distance_m", q.com_distance},
+                       {"inertia_about_axis_kg_m2", q.inertia_about_axis},
+                       {"friction", spec.friction},
+                       {"patch_mean_radius_m", spec.patch_mean_radius},
+                       {"mujoco_torsional_friction_m", spec.TorsionalFriction()},
+                       {"rig_torsional_viscous_m_s_per_rad", q.torsional_viscous},
+                       {"rig_viscous_saturation_rad_per_s", q.viscous_saturation_speed}};
+  out["ode_slip_force_n"] = slip_force;
+  for (double factor : kFactors) {
+    const double force = factor * slip_force;
+    const PivotRun mujoco = RunMujocoPivot(spec, task, force);
+    const PivotRun rig = RunRigPivot(task, force);
+    const PivotRun ode = RunOdePivot(q, task, force, true);
+    const PivotRun coulomb = RunOdePivot(q, task, force, false);
+    std::printf("%.2f F* = %.4f N\n", factor, force);
+    PrintRow("mujoco", mujoco, true);
+    PrintRow("slip rig", rig, true);
+    PrintRow("ODE", ode, false);
+    PrintRow("ODE coulomb", coulomb, false);
+    out["grips"].push_back({{"factor", factor},
+                            {"force_n", force},
+                            {"mujoco", RunJson(mujoco, true)},
+                            {"slip_rig", RunJson(rig, true)},
+                            {"ode", RunJson(ode, false)},
+                            {"ode_coulomb", RunJson(coulomb, false)}});
+    std::fflush(stdout);
+  }
+  std::printf("ODE: Coulomb torsion of both pads + the rig's viscous rubber torsion; ODE coulomb: Coulomb alone "
+              "(MuJoCo's law, without its elliptic coupling to the tangential load)\n");
+
+  if (step_benchmarks) {
+    int bench_argc = static_cast<int>(bench_args.size());
+    benchmark::Initialize(&bench_argc, bench_args.data());
+    KeepingReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::Shutdown();
+    out["step_us"] = reporter.step_us;
+  }
+  if (!json_file.empty()) {
+    std::ofstream f(json_file);
+    f << out.dump(2) << "\n";
+    if (!f) {
+      std::fprintf(stderr, "slip_bench_peer: %s: cannot write\n", json_file.c_str());
+      return 2;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace slip
+
+int main(int argc, char** argv) {
+  try {
+    return slip::Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "slip_bench_peer: %s\n", e.what());
+    return 2;
+  }
+}
