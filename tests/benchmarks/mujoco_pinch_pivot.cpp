@@ -217,6 +217,7 @@ MujocoPinchPivot::MujocoPinchPivot(const PinchPeerSpec& spec) : spec_(spec) {
 }
 
 MujocoPinchPivot::~MujocoPinchPivot() {
+  if (saved_) mj_deleteData(saved_);
   mj_deleteData(data_);
   mj_deleteModel(model_);
 }
@@ -236,6 +237,18 @@ void MujocoPinchPivot::Step() noexcept {
   mj_step(model_, data_);
   // unwrap: the turn since the last step is well under half a turn at 1 kHz
   angle_ += std::remainder(RawAngle() - angle_, 2.0 * M_PI);
+}
+
+void MujocoPinchPivot::SaveState() {
+  if (!saved_) saved_ = mj_makeData(model_);
+  mj_copyData(saved_, model_, data_);
+  saved_angle_ = angle_;
+}
+
+void MujocoPinchPivot::RestoreState() noexcept {
+  if (!saved_) return;
+  mj_copyData(data_, model_, saved_);
+  angle_ = saved_angle_;
 }
 
 double MujocoPinchPivot::time() const noexcept { return data_->time; }

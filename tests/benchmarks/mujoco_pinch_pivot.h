@@ -84,6 +84,9 @@ class MujocoPinchPivot {
   /// While held, gravity is off (it acts on the object alone: the pads move only along the axis).
   void HoldObject(bool held) noexcept;
   void Step() noexcept;
+  /// Keeps the whole simulation state (allocates a copy the first time) / goes back to it.
+  void SaveState();
+  void RestoreState() noexcept;
 
   double time() const noexcept;                      // [s]
   /// From upright, about +x, unwrapped (the convention of slipsim's pivot) [rad].
@@ -98,6 +101,8 @@ class MujocoPinchPivot {
   PinchPeerSpec spec_;
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
+  mjData_* saved_ = nullptr;                  // SaveState's copy
+  double saved_angle_ = 0.0;
   int object_body_ = -1;
   int object_dof_ = -1;                       // first velocity index of the free joint
   std::array<int, 2> pad_geoms_{-1, -1};

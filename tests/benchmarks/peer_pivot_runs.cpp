@@ -1,7 +1,9 @@
 #include "tests/benchmarks/peer_pivot_runs.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "slip_build_info.h"
 
@@ -23,7 +25,24 @@ struct Crossings {
   }
 };
 
-double Seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
+// wall and thread CPU time of a stepping loop
+class LoopTimer {
+ public:
+  LoopTimer() : wall_(std::chrono::steady_clock::now()), cpu_(ThreadCpu()) {}
+  void AddTo(LoopSpeed& speed) const {
+    speed.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count();
+    speed.cpu_seconds += ThreadCpu() - cpu_;
+  }
+
+ private:
+  static double ThreadCpu() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  std::chrono::steady_clock::time_point wall_;
+  double cpu_;
+};
 
 }  // namespace
 
@@ -66,13 +85,10 @@ PivotRun RunMujocoPivot(const PinchPeerSpec& spec, const PeerTask& task, double 
   peer.HoldObject(false);
   Crossings crossings{peer.time(), &run};
   const int steps = Steps(task.slip_seconds, spec.dt);
-  const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) {
     peer.Step();
     crossings.Update(peer.time(), peer.angle());
   }
-  run.wall_seconds = Seconds(std::chrono::steady_clock::now() - start);
-  run.simulated_seconds = steps * spec.dt;
   return run;
 }
 
@@ -87,13 +103,10 @@ PivotRun RunRigPivot(const PeerTask& task, double force) {
   rig.HoldObject(false);
   Crossings crossings{rig.time(), &run};
   const int steps = Steps(task.slip_seconds, config.world.dt);
-  const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) {
     rig.Step();
     crossings.Update(rig.time(), rig.truth().angle);
   }
-  run.wall_seconds = Seconds(std::chrono::steady_clock::now() - start);
-  run.simulated_seconds = steps * config.world.dt;
   return run;
 }
 
@@ -105,6 +118,43 @@ PivotRun RunOdePivot(const PivotQuantities& q, const PeerTask& task, double forc
   run.t90 = std::isnan(t90) ? -1.0 : t90;
   run.t150 = std::isnan(t150) ? -1.0 : t150;
   return run;
+}
+
+LoopSpeed TimeMujocoPivot(const PinchPeerSpec& spec, const PeerTask& task, double force, double window, double total) {
+  MujocoPinchPivot peer(spec);
+  peer.HoldObject(true);
+  peer.CommandForce(force);
+  for (int i = 0; i < Steps(task.hold_seconds, spec.dt); ++i) peer.Step();
+  peer.HoldObject(false);
+  peer.SaveState();
+  const int steps = std::max(1, Steps(window, spec.dt));
+  LoopSpeed speed;
+  while (speed.simulated_seconds < total) {
+    peer.RestoreState();
+    const LoopTimer timer;
+    for (int i = 0; i < steps; ++i) peer.Step();
+    timer.AddTo(speed);
+    speed.simulated_seconds += steps * spec.dt;
+  }
+  return speed;
+}
+
+LoopSpeed TimeRigPivot(const PeerTask& task, double force, double window, double total) {
+  const SlipRigConfig config = PeerRigConfig(task);
+  const int steps = std::max(1, Steps(window, config.world.dt));
+  LoopSpeed speed;
+  while (speed.simulated_seconds < total) {
+    SlipRig rig(config);  // no state copy: a fresh rig from the same start
+    rig.HoldObject(true);
+    rig.CommandGripperForce(force);
+    for (int i = 0; i < Steps(task.hold_seconds, config.world.dt); ++i) rig.Step();
+    rig.HoldObject(false);
+    const LoopTimer timer;
+    for (int i = 0; i < steps; ++i) rig.Step();
+    timer.AddTo(speed);
+    speed.simulated_seconds += steps * config.world.dt;
+  }
+  return speed;
 }
 
 double OdeSlipForce(const PivotQuantities& q, const PeerTask& task) {

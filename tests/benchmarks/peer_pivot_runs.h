@@ -25,9 +25,15 @@ struct PivotRun {
   double t90 = -1.0;               // to 90 deg [s]; -1 = not reached
   double t150 = -1.0;              // to 150 deg [s]; -1 = not reached
   double normal_force = 0.0;       // mean per pad at the release [N] (the ODE: the commanded one)
-  double simulated_seconds = 0.0;  // of the timed loop [s]
-  double wall_seconds = 0.0;       // wall time of the timed stepping loop (after the release) [s]
+};
+
+/// Speed of a stepping loop: simulated time against wall-clock and thread CPU time.
+struct LoopSpeed {
+  double simulated_seconds = 0.0;  // [s]
+  double wall_seconds = 0.0;       // [s]
+  double cpu_seconds = 0.0;        // this thread's CPU time [s] (less hurt by a loaded machine)
   double RealTimeFactor() const { return wall_seconds > 0.0 ? simulated_seconds / wall_seconds : 0.0; }
+  double CpuRealTimeFactor() const { return cpu_seconds > 0.0 ? simulated_seconds / cpu_seconds : 0.0; }
 };
 
 /// The rig's configuration for the task: the object at its tilt, 1 kHz, tactile on (always).
@@ -46,6 +52,11 @@ PivotParameters PeerOdeParameters(const PivotQuantities& q, double force, bool v
 PivotRun RunMujocoPivot(const PinchPeerSpec& spec, const PeerTask& task, double force);
 PivotRun RunRigPivot(const PeerTask& task, double force);
 PivotRun RunOdePivot(const PivotQuantities& q, const PeerTask& task, double force, bool viscous);
+
+/// Times the stepping loop of the first `window` seconds after the release (each model holding and
+/// turning the object), repeated from the release state until `total` simulated seconds are timed.
+LoopSpeed TimeMujocoPivot(const PinchPeerSpec& spec, const PeerTask& task, double force, double window, double total);
+LoopSpeed TimeRigPivot(const PeerTask& task, double force, double window, double total);
 
 /// The largest per-pad force [N] at which the ODE (with the rig's laws) still turns past 150 deg
 /// within the task's slip time, so every model turns at it and below: a bisection to 1e-4 relative.

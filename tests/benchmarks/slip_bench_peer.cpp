@@ -9,9 +9,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <algorithm>
+#include <cmath>
 #include <fstream>
-#include <iostream>
-#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -25,6 +26,9 @@ namespace {
 
 constexpr double kFactors[] = {0.9, 0.95, 1.0};  // of the ODE's slip force
 constexpr double kBenchFactor = 0.95;           // the step benchmarks' grip
+constexpr double kSpeedSeconds = 4.0;           // simulated time each speed measurement covers [s]
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kEpisodeEnd = 150.0 * kDeg;    // the step benchmarks start over from the release here
 
 PeerTask Task() {
   PeerTask task;
@@ -38,7 +42,8 @@ double BenchForce() {
   return force;
 }
 
-// one 1 kHz step, from the release on (the object turns, then swings about hanging down)
+// one 1 kHz step while the object turns in the grasp: from the release to 150 deg, over and over
+// (past it MuJoCo's Coulomb grip lets go and its steps would be contact-free)
 void BM_MujocoPeerStep(benchmark::State& state) {
   const PeerTask task = Task();
   MujocoPinchPivot peer(PeerSpec(task));
@@ -46,20 +51,40 @@ void BM_MujocoPeerStep(benchmark::State& state) {
   peer.CommandForce(BenchForce());
   for (int i = 0; i < 400; ++i) peer.Step();
   peer.HoldObject(false);
-  for (auto _ : state) peer.Step();
+  peer.SaveState();
+  for (auto _ : state) {
+    peer.Step();
+    if (peer.angle() >= kEpisodeEnd) {
+      state.PauseTiming();
+      peer.RestoreState();
+      state.ResumeTiming();
+    }
+  }
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * peer.spec().dt, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MujocoPeerStep)->Unit(benchmark::kMicrosecond);
 
+std::unique_ptr<SlipRig> ReleasedRig(const SlipRigConfig& config) {
+  auto rig = std::make_unique<SlipRig>(config);
+  rig->HoldObject(true);
+  rig->CommandGripperForce(BenchForce());
+  for (int i = 0; i < 400; ++i) rig->Step();
+  rig->HoldObject(false);
+  return rig;
+}
+
 void BM_SlipRigPeerStep(benchmark::State& state) {
   const SlipRigConfig config = PeerRigConfig(Task());
-  SlipRig rig(config);
-  rig.HoldObject(true);
-  rig.CommandGripperForce(BenchForce());
-  for (int i = 0; i < 400; ++i) rig.Step();
-  rig.HoldObject(false);
-  for (auto _ : state) benchmark::DoNotOptimize(rig.Step());
+  std::unique_ptr<SlipRig> rig = ReleasedRig(config);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rig->Step());
+    if (rig->truth().angle >= kEpisodeEnd) {
+      state.PauseTiming();
+      rig = ReleasedRig(config);
+      state.ResumeTiming();
+    }
+  }
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
 }
@@ -71,20 +96,22 @@ class KeepingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
       if (!r.error_occurred && r.run_type == Run::RT_Iteration)
-        step_us[r.benchmark_name()] = r.GetAdjustedRealTime();  // the unit is microseconds
+        step_us[r.benchmark_name()] = {{"wall_us", r.GetAdjustedRealTime()}, {"cpu_us", r.GetAdjustedCPUTime()}};
     ConsoleReporter::ReportRuns(runs);
   }
-  std::map<std::string, double> step_us;
+  nlohmann::json step_us = nlohmann::json::object();  // per benchmark: wall and CPU time of one step [us]
 };
 
-nlohmann::json RunJson(const PivotRun& r, bool timed) {
+nlohmann::json RunJson(const PivotRun& r, const LoopSpeed* speed) {
   nlohmann::json j = {{"t90_s", r.t90 >= 0.0 ? nlohmann::json(r.t90) : nlohmann::json()},
                       {"t150_s", r.t150 >= 0.0 ? nlohmann::json(r.t150) : nlohmann::json()},
                       {"normal_force_n", r.normal_force}};
-  if (timed) {
-    j["simulated_s"] = r.simulated_seconds;
-    j["wall_s"] = r.wall_seconds;
-    j["real_time_factor"] = r.RealTimeFactor();
+  if (speed) {
+    j["speed"] = {{"simulated_s", speed->simulated_seconds},
+                  {"wall_s", speed->wall_seconds},
+                  {"cpu_s", speed->cpu_seconds},
+                  {"real_time_factor", speed->RealTimeFactor()},
+                  {"real_time_factor_cpu", speed->CpuRealTimeFactor()}};
   }
   return j;
 }
@@ -96,9 +123,9 @@ std::string Time(double t) {
   return b;
 }
 
-void PrintRow(const char* model, const PivotRun& r, bool timed) {
+void PrintRow(const char* model, const PivotRun& r, const LoopSpeed* speed) {
   std::printf("           %-12s %7.3f %s %s", model, r.normal_force, Time(r.t90).c_str(), Time(r.t150).c_str());
-  if (timed) std::printf(" %10.1f", r.RealTimeFactor());
+  if (speed) std::printf(" %10.1f %10.1f", speed->RealTimeFactor(), speed->CpuRealTimeFactor());
   std::printf("\n");
 }
 
@@ -143,7 +170,8 @@ int Main(int argc, char** argv) {
               spec.TorsionalFriction() * 1e3);
   std::printf("F*: the largest grip per pad at which the ODE (rig's laws) turns past 150 deg within %.1f s = %.4f N\n",
               task.slip_seconds, slip_force);
-  std::printf("%-10s %-12s %7s %8s %8s %10s\n", "grip", "model", "N [N]", "t90 [s]", "t150 [s]", "x realtime");
+  std::printf("%-10s %-12s %7s %8s %8s %10s %10s\n", "grip", "model", "N [N]", "t90 [s]", "t150 [s]", "x rt wall",
+              "x rt cpu");
 
   nlohmann::json out;
   out["task"] = {{"object", task.object},          {"tilt_deg", task.tilt * 180.0 / M_PI},
@@ -165,19 +193,28 @@ int Main(int argc, char** argv) {
     const PivotRun rig = RunRigPivot(task, force);
     const PivotRun ode = RunOdePivot(q, task, force, true);
     const PivotRun coulomb = RunOdePivot(q, task, force, false);
-    std::printf("%.2f F* = %.4f N\n", factor, force);
-    PrintRow("mujoco", mujoco, true);
-    PrintRow("slip rig", rig, true);
-    PrintRow("ODE", ode, false);
-    PrintRow("ODE coulomb", coulomb, false);
+    // the speed over the span both simulators hold the object and turn it (MuJoCo's Coulomb grip
+    // lets go soon after 150 deg; its later steps, contact-free, would flatter it)
+    const double window = mujoco.t150 >= 0.0 && rig.t150 >= 0.0 ? std::min(mujoco.t150, rig.t150) : task.slip_seconds;
+    const LoopSpeed mujoco_speed = TimeMujocoPivot(spec, task, force, window, kSpeedSeconds);
+    const LoopSpeed rig_speed = TimeRigPivot(task, force, window, kSpeedSeconds);
+    std::printf("%.2f F* = %.4f N (speed: the first %.3f s after the release, %.0f s in all)\n", factor, force, window,
+                kSpeedSeconds);
+    PrintRow("mujoco", mujoco, &mujoco_speed);
+    PrintRow("slip rig", rig, &rig_speed);
+    PrintRow("ODE", ode, nullptr);
+    PrintRow("ODE coulomb", coulomb, nullptr);
     out["grips"].push_back({{"factor", factor},
                             {"force_n", force},
-                            {"mujoco", RunJson(mujoco, true)},
-                            {"slip_rig", RunJson(rig, true)},
-                            {"ode", RunJson(ode, false)},
-                            {"ode_coulomb", RunJson(coulomb, false)}});
+                            {"speed_window_s", window},
+                            {"mujoco", RunJson(mujoco, &mujoco_speed)},
+                            {"slip_rig", RunJson(rig, &rig_speed)},
+                            {"ode", RunJson(ode, nullptr)},
+                            {"ode_coulomb", RunJson(coulomb, nullptr)}});
     std::fflush(stdout);
   }
+  std::printf("x rt wall / cpu: simulated s per wall-clock / per thread-CPU s of the stepping loop, repeated from the "
+              "release\n");
   std::printf("ODE: Coulomb torsion of both pads + the rig's viscous rubber torsion; ODE coulomb: Coulomb alone "
               "(MuJoCo's law, without its elliptic coupling to the tangential load)\n");
 
