@@ -130,6 +130,14 @@ PinchPeerSpec PinchPeerSpecFromUrdfs(const std::string& object_urdf, const std::
   return spec;
 }
 
+double PeerBreakawayForce(const PinchPeerSpec& s) {
+  const Eigen::Vector3d r = s.object_com_B - s.X_BG.translation();
+  const Eigen::Vector3d axis = s.X_BG.linear().col(0);
+  const double d = (r - r.dot(axis) * axis).norm();  // COM from the grasp axis [m]
+  const double weight = s.object_mass * s.gravity.norm();
+  return std::hypot(weight / (2.0 * s.friction), weight * d * std::sin(s.tilt) / (2.0 * s.TorsionalFriction()));
+}
+
 std::string PinchPeerMjcf(const PinchPeerSpec& spec) {
   std::ostringstream x;
   x << std::setprecision(17);

@@ -61,6 +61,11 @@ struct PinchPeerSpec {
 PinchPeerSpec PinchPeerSpecFromUrdfs(const std::string& object_urdf, const std::string& gripper_urdf, double tilt,
                                      const Eigen::Vector3d& gravity, double dt);
 
+/// The grip per pad [N] at which the object starts to turn from spec.tilt, by hand: each pad carries
+/// half the weight W tangentially and half the gravity torque tau_g on MuJoCo's elliptic cone
+/// (f_t / (mu N))^2 + (tau / (mu_t N))^2 = 1, so N^2 = (W / (2 mu))^2 + (tau_g / (2 mu_t))^2.
+double PeerBreakawayForce(const PinchPeerSpec& spec);
+
 /// The MJCF text of the peer model. World frame = the grasp frame at the start: x = grasp axis
 /// (pad 1 at -x pushes along +x, pad 0 at +x along -x), z = up.
 std::string PinchPeerMjcf(const PinchPeerSpec& spec);

@@ -22,17 +22,6 @@ PinchPeerSpec TrainB() {
   return PeerSpec(task);
 }
 
-// The grip per pad at which the object starts to turn from the tilt, by hand: each pad carries half
-// the weight W tangentially and half the gravity torque, on MuJoCo's elliptic cone
-// (f_t / (mu N))^2 + (tau / (mu_t N))^2 = 1, so N^2 = (W / (2 mu))^2 + (tau_g / (2 mu_t))^2 [N].
-double BreakawayForce(const PinchPeerSpec& s) {
-  const Eigen::Vector3d r = s.object_com_B - s.X_BG.translation();
-  const Eigen::Vector3d axis = s.X_BG.linear().col(0);
-  const double d = (r - r.dot(axis) * axis).norm();
-  const double weight = s.object_mass * s.gravity.norm();
-  return std::hypot(weight / (2.0 * s.friction), weight * d * std::sin(kTilt) / (2.0 * s.TorsionalFriction()));
-}
-
 // holds, squeezes, releases; returns the angle after `seconds` free [rad]
 double AngleAfter(const PinchPeerSpec& spec, double force, double seconds) {
   MujocoPinchPivot peer(spec);
@@ -55,11 +44,12 @@ TEST(MujocoPinchPivotTest, SpecComesFromTheAssets) {
   EXPECT_NEAR(s.pad_sphere_centre_P.z(), -0.02, 1e-9);  // the sphere's apex on the pad surface
   EXPECT_DOUBLE_EQ(s.friction, 0.7);                    // 1.0 (pads) x 0.7 (PVC), the sidecars
   EXPECT_NEAR(s.patch_mean_radius, RectangleMeanRadius(0.0039, 0.020), 1e-12);
+  EXPECT_NEAR(PeerBreakawayForce(s), 1.45, 0.01);      // above the uncoupled Coulomb 1.27 N
 }
 
 TEST(MujocoPinchPivotTest, PadsCarryTheGripAndTheWeightThenTheObjectTurnsMonotonically) {
   const PinchPeerSpec spec = TrainB();
-  const double force = 0.97 * BreakawayForce(spec);
+  const double force = 0.97 * PeerBreakawayForce(spec);
   const double weight = spec.object_mass * spec.gravity.norm();
   MujocoPinchPivot peer(spec);
   peer.HoldObject(true);
@@ -109,7 +99,7 @@ TEST(MujocoPinchPivotTest, PadsCarryTheGripAndTheWeightThenTheObjectTurnsMonoton
 
 TEST(MujocoPinchPivotTest, BreaksAwayWhereTheEllipticLimitSurfaceSays) {
   const PinchPeerSpec spec = TrainB();
-  const double breakaway = BreakawayForce(spec);
+  const double breakaway = PeerBreakawayForce(spec);
   EXPECT_NEAR(AngleAfter(spec, 1.03 * breakaway, 1.0), kTilt, 0.05 * kDeg);  // holds
   EXPECT_GT(AngleAfter(spec, 0.97 * breakaway, 0.5), kTilt + 5.0 * kDeg);    // turns
 }

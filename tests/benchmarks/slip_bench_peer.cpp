@@ -8,9 +8,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cstdio>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -156,6 +156,15 @@ int Main(int argc, char** argv) {
     }
   }
 
+  std::ofstream json;  // opened first: an unwritable file fails before the run
+  if (!json_file.empty()) {
+    json.open(json_file);
+    if (!json) {
+      std::fprintf(stderr, "slip_bench_peer: %s: cannot write\n", json_file.c_str());
+      return 2;
+    }
+  }
+
   const PeerTask task = Task();
   const PinchPeerSpec spec = PeerSpec(task);
   const PivotQuantities q = PeerPivotQuantities(task);
@@ -170,6 +179,8 @@ int Main(int argc, char** argv) {
               spec.TorsionalFriction() * 1e3);
   std::printf("F*: the largest grip per pad at which the ODE (rig's laws) turns past 150 deg within %.1f s = %.4f N\n",
               task.slip_seconds, slip_force);
+  std::printf("MuJoCo's own static breakaway (elliptic cone, each pad W/2 and half the gravity torque): %.4f N\n",
+              PeerBreakawayForce(spec));
   std::printf("%-10s %-12s %7s %8s %8s %10s %10s\n", "grip", "model", "N [N]", "t90 [s]", "t150 [s]", "x rt wall",
               "x rt cpu");
 
@@ -187,6 +198,7 @@ int Main(int argc, char** argv) {
                        {"rig_torsional_viscous_m_s_per_rad", q.torsional_viscous},
                        {"rig_viscous_saturation_rad_per_s", q.viscous_saturation_speed}};
   out["ode_slip_force_n"] = slip_force;
+  out["mujoco_breakaway_force_n"] = PeerBreakawayForce(spec);
   for (double factor : kFactors) {
     const double force = factor * slip_force;
     const PivotRun mujoco = RunMujocoPivot(spec, task, force);
@@ -226,10 +238,9 @@ int Main(int argc, char** argv) {
     benchmark::Shutdown();
     out["step_us"] = reporter.step_us;
   }
-  if (!json_file.empty()) {
-    std::ofstream f(json_file);
-    f << out.dump(2) << "\n";
-    if (!f) {
+  if (json.is_open()) {
+    json << out.dump(2) << "\n";
+    if (!json.flush()) {
       std::fprintf(stderr, "slip_bench_peer: %s: cannot write\n", json_file.c_str());
       return 2;
     }
