@@ -399,7 +399,8 @@ struct RtdeServer::Impl {
       c.closing = true;
       return;
     }
-    if (!c.stream.WriteAll(c.out.data(), c.out.size(), 0.1)) {
+    // a client whose socket buffer is full does not read: drop it rather than stall the control cycle
+    if (!c.stream.WriteAll(c.out.data(), c.out.size(), 0.02)) {
       Log(Name(c) + ": dropped: it does not read its data (" + c.stream.error() + ")");
       c.closing = true;
       c.stream.Close();

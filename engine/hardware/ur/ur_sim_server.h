@@ -3,7 +3,8 @@
 // speaks RTDE (30004), accepts the bridge's control program on the primary and secondary ports
 // (30001/30002) and runs its register semantics, and answers the dashboard (29999). Each service runs
 // its own thread; the simulation loop calls PublishState / WaitForInputs / StepProgram once per
-// controller cycle. Every public method is thread-safe.
+// controller cycle, and paces itself: at real time (a cycle every 8 ms), or lock-stepped to the bridge
+// (WaitForInputs before each step). Every public method is thread-safe.
 
 #include <array>
 #include <cstdint>

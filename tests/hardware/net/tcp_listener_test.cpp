@@ -26,11 +26,11 @@ TEST(TcpListenerTest, AcceptTimesOutWithoutError) {
 
 TEST(TcpListenerTest, AcceptsSeveralClients) {
   TcpListener l = TcpListener::Bind("127.0.0.1", 0);
-  TcpStream c1 = TcpStream::Connect("127.0.0.1", l.port(), 1.0);
-  TcpStream c2 = TcpStream::Connect("127.0.0.1", l.port(), 1.0);
+  TcpStream c1 = TcpStream::Connect("127.0.0.1", l.port(), 3.0);
+  TcpStream c2 = TcpStream::Connect("127.0.0.1", l.port(), 3.0);
   TcpStream s1, s2;
-  EXPECT_TRUE(l.Accept(s1, 1.0));
-  EXPECT_TRUE(l.Accept(s2, 1.0));
+  EXPECT_TRUE(l.Accept(s1, 3.0));
+  EXPECT_TRUE(l.Accept(s2, 3.0));
   EXPECT_TRUE(s1.is_open() && s2.is_open());
 }
 

@@ -23,8 +23,8 @@ struct Pair {
 Pair Connected() {
   Pair p;
   p.listener = TcpListener::Bind("127.0.0.1", 0);
-  p.client = TcpStream::Connect("127.0.0.1", p.listener.port(), 2.0);
-  EXPECT_TRUE(p.listener.Accept(p.server, 2.0)) << p.listener.error();
+  p.client = TcpStream::Connect("127.0.0.1", p.listener.port(), 3.0);
+  EXPECT_TRUE(p.listener.Accept(p.server, 3.0)) << p.listener.error();
   return p;
 }
 

@@ -16,7 +16,7 @@ TYPES = {
 
 class Rtde:
     def __init__(self, port):
-        self.sock = socket.create_connection(("127.0.0.1", port), timeout=2.0)
+        self.sock = socket.create_connection(("127.0.0.1", port), timeout=3.0)
         self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.buf = b""
 

@@ -20,7 +20,8 @@ using Bytes = std::vector<std::uint8_t>;
 // A raw RTDE peer: sends packages, reads them back re-framed.
 class RawClient {
  public:
-  explicit RawClient(std::uint16_t port) : stream_(TcpStream::Connect("127.0.0.1", port, 1.0)) {}
+  // 3 s: a dropped SYN is retransmitted after 1 s
+  explicit RawClient(std::uint16_t port) : stream_(TcpStream::Connect("127.0.0.1", port, 3.0)) {}
   void Send(const Bytes& package) { ASSERT_TRUE(stream_.WriteAll(package.data(), package.size(), 1.0)); }
   void SendRaw(const std::string& bytes) { ASSERT_TRUE(stream_.WriteAll(bytes.data(), bytes.size(), 1.0)); }
   // The next package's type and payload; type 0 on timeout, -1 when the server closed.
@@ -365,6 +366,43 @@ TEST(RtdeClientTest, NotFoundIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("output recipe: fields NOT_FOUND: actual_Q, bogus"), std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace slip::hw
+
+namespace slip::hw {
+namespace {
+
+// Random and mutated byte streams from many clients: each is answered or dropped, the server keeps
+// serving a well-behaved client, and nothing crashes.
+TEST_F(RtdeServerTest, SurvivesRandomBytesFromManyClients) {
+  std::vector<Bytes> seeds = {Version(2), Version(1), Empty(RtdePackageType::kGetUrControlVersion),
+                              Outputs(2, 125, {"timestamp", "actual_q"}), Outputs(1, 0, {"bogus"}),
+                              Inputs({"input_int_register_40", "input_double_register_40"}),
+                              Empty(RtdePackageType::kStart), Empty(RtdePackageType::kPause)};
+  std::uint32_t state = 12345;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  for (int client = 0; client < 24; ++client) {
+    RawClient c(server_->port());
+    Bytes stream;
+    for (int k = 0; k < 6; ++k) {
+      const Bytes& s = seeds[next() % seeds.size()];
+      stream.insert(stream.end(), s.begin(), s.end());
+    }
+    for (int e = 0; e < 1 + client % 3; ++e) stream[next() % stream.size()] = static_cast<std::uint8_t>(next());
+    c.Send(stream);
+    server_->Publish(Snapshot(client));
+  }
+  RawClient good(server_->port());
+  EXPECT_EQ(good.Request(Version(2)).second, Bytes{1});
+  EXPECT_EQ(Reply(good.Request(Outputs(2, 125, {"timestamp"})), true).recipe_id, 1);
+  EXPECT_EQ(good.Request(Empty(RtdePackageType::kStart)).second, Bytes{1});
+  server_->Publish(Snapshot(99));
+  EXPECT_EQ(good.Next().first, 'U');
 }
 
 }  // namespace

@@ -307,8 +307,8 @@ TEST_F(UrArmLinkTest, ASecondMotionClientGetsInUse) {
 
 TEST_F(UrArmLinkTest, OtherProgramsAreRejectedAndCounted) {
   server_->SetRobotMode(UrRobotMode::kRunning);
-  SendUrScript("127.0.0.1", server_->secondary_port(), "def other():\n  movej([0,0,0,0,0,0])\nend\n", 1.0);
-  SendUrScript("127.0.0.1", server_->primary_port(), "stopj(2)\n", 1.0);
+  SendUrScript("127.0.0.1", server_->secondary_port(), "def other():\n  movej([0,0,0,0,0,0])\nend\n", 3.0);
+  SendUrScript("127.0.0.1", server_->primary_port(), "stopj(2)\n", 3.0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   while (server_->counters().programs_rejected < 2 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

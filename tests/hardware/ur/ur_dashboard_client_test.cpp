@@ -100,7 +100,7 @@ TEST(DashboardWireTest, WelcomeLineAndQuitClose) {
   c.log = [](const std::string&) {};
   UrSimServer server(c);
   server.Start();
-  TcpStream s = TcpStream::Connect("127.0.0.1", server.dashboard_port(), 1.0);
+  TcpStream s = TcpStream::Connect("127.0.0.1", server.dashboard_port(), 3.0);
   std::string got;
   char buf[256];
   const auto read_line = [&] {
@@ -126,12 +126,12 @@ TEST(DashboardClientTest, AServerThatIsNotADashboardIsRefused) {
   TcpListener l = TcpListener::Bind("127.0.0.1", 0);
   std::thread peer([&] {
     TcpStream s;
-    if (l.Accept(s, 2.0)) s.WriteAll("hello\n", 6, 1.0);
+    if (l.Accept(s, 3.0)) s.WriteAll("hello\n", 6, 1.0);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   });
   UrDashboardClient client;
   try {
-    client.Connect("127.0.0.1", l.port(), 1.0);
+    client.Connect("127.0.0.1", l.port(), 3.0);
     ADD_FAILURE();
   } catch (const HardwareError& e) {
     EXPECT_NE(std::string(e.what()).find("not a UR dashboard server (it greeted with 'hello')"), std::string::npos)
