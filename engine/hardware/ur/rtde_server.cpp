@@ -458,6 +458,23 @@ UrInputRegisters RtdeServer::inputs() const {
 std::uint64_t RtdeServer::connections_accepted() const noexcept { return impl_->accepted.load(); }
 std::uint64_t RtdeServer::inputs_received() const noexcept { return impl_->inputs_received.load(); }
 
+void RtdeServer::DropClients() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (auto& c : impl_->connections) {
+    if (!c->closing) impl_->Log(impl_->Name(*c) + ": dropped on purpose (fault injection)");
+    c->closing = true;
+    c->stream.Close();
+  }
+}
+
+void RtdeServer::SendRaw(const std::vector<std::uint8_t>& bytes) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (auto& c : impl_->connections) {
+    if (c->closing || !c->started) continue;
+    if (!c->stream.WriteAll(bytes.data(), bytes.size(), 0.1)) c->closing = true;
+  }
+}
+
 int RtdeServer::connections() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return static_cast<int>(impl_->connections.size());

@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/hardware/hardware_links.h"
 #include "engine/hardware/ur/rtde_protocol.h"
@@ -59,6 +60,11 @@ class RtdeServer {
   std::uint64_t inputs_received() const noexcept;
   /// Clients connected now.
   int connections() const;
+
+  /// Fault injection: closes every client connection.
+  void DropClients();
+  /// Fault injection: writes `bytes` as they are to every started client (e.g. a malformed package).
+  void SendRaw(const std::vector<std::uint8_t>& bytes);
 
  private:
   struct Impl;

@@ -357,3 +357,11 @@ UrSimServerCounters UrSimServer::counters() const {
 }
 
 }  // namespace slip::hw
+
+namespace slip::hw {
+
+void UrSimServer::DropRtdeClients() { impl_->rtde.DropClients(); }
+
+void UrSimServer::SendRawToRtdeClients(const std::vector<std::uint8_t>& bytes) { impl_->rtde.SendRaw(bytes); }
+
+}  // namespace slip::hw

@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/hardware/hardware_links.h"
 
@@ -102,6 +103,11 @@ class UrSimServer {
   void TriggerProtectiveStop();
   void SetSafetyMode(UrSafetyMode mode);
   UrSimServerCounters counters() const;
+
+  /// Fault injection: closes every RTDE connection (the bridge sees its link closed).
+  void DropRtdeClients();
+  /// Fault injection: writes `bytes` as they are to every started RTDE client (e.g. a malformed package).
+  void SendRawToRtdeClients(const std::vector<std::uint8_t>& bytes);
 
  private:
   struct Impl;

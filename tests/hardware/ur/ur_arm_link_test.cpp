@@ -290,6 +290,44 @@ TEST_F(UrArmLinkTest, AClosedLinkIsReported) {
       << link.failure_reason();
 }
 
+TEST_F(UrArmLinkTest, ADroppedConnectionFailsTheLinkAndTheWatchdogStopsTheArm) {
+  UrArmLink link(LinkConfig(true));
+  link.Connect();
+  UrArmState s;
+  ASSERT_TRUE(link.WaitState(s, 1.0));
+  ASSERT_TRUE(link.SendMotion(UrMotion::kServoJ, {0.1, 0, 0, 0, 0, 0}));
+  server_->DropRtdeClients();
+  bool failed = false;
+  for (int i = 0; i < 50 && !failed; ++i) {
+    failed = !link.WaitState(s, 1.0);
+    if (!failed) link.SendMotion(UrMotion::kServoJ, {0.1, 0, 0, 0, 0, 0});
+  }
+  ASSERT_TRUE(failed);
+  const std::string reason = link.failure_reason();
+  EXPECT_TRUE(reason.find("connection closed by peer") != std::string::npos ||
+              reason.find("Connection reset by peer") != std::string::npos)
+      << reason;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (server_->counters().watchdog_stops == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(server_->counters().watchdog_stops, 1u);
+}
+
+TEST_F(UrArmLinkTest, AMalformedPackageFailsTheLinkInOneLine) {
+  UrArmLink link(LinkConfig(false));
+  link.Connect();
+  UrArmState s;
+  ASSERT_TRUE(link.WaitState(s, 1.0));
+  loop_->Pause(true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  server_->SendRawToRtdeClients({0x00, 0x02, 'U'});
+  while (link.WaitState(s, 1.0)) {
+  }
+  EXPECT_NE(std::string(link.failure_reason()).find("package size 2 is below the 3-byte header"), std::string::npos)
+      << link.failure_reason();
+}
+
 TEST_F(UrArmLinkTest, ASecondMotionClientGetsInUse) {
   UrArmLink first(LinkConfig(true));
   first.Connect();
