@@ -16,7 +16,7 @@ namespace slip::hw {
 
 class RtdeClient {
  public:
-  /// `log` gets the robot's text messages ("rtde: robot says (level 1): ..."); empty = stderr.
+  /// `log` gets the robot's text messages ("rtde HOST:PORT: robot says (error): ..."); empty = stderr.
   explicit RtdeClient(std::function<void(const char* line)> log = {});
 
   /// Connects and negotiates the protocol (V 2, else V 1). Throws HardwareError.

@@ -53,7 +53,7 @@ class UrArmLink final : public ArmLink {
   void Connect() override;
   void Disconnect() noexcept override;
   double frequency_hz() const noexcept override;
-  /// Fails with one line on: timeout ("no RTDE state within 0.016 s"), link closed, bad bytes, a
+  /// Fails with one line on: timeout ("... no data package within 0.016 s"), link closed, bad bytes, a
   /// protective or emergency stop reported by the robot, or the program no longer running (motion).
   bool WaitState(UrArmState& out, double timeout_s) noexcept override;
   bool SendMotion(UrMotion motion, const std::array<double, 6>& q) noexcept override;

@@ -348,6 +348,10 @@ void UrSimServer::SetSafetyMode(UrSafetyMode mode) {
   if (!SafetyAllowsMotion(mode)) impl_->StopProgram(std::string("safety mode ") + dashboard::SafetyModeName(mode));
 }
 
+void UrSimServer::DropRtdeClients() { impl_->rtde.DropClients(); }
+
+void UrSimServer::SendRawToRtdeClients(const std::vector<std::uint8_t>& bytes) { impl_->rtde.SendRaw(bytes); }
+
 UrSimServerCounters UrSimServer::counters() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   UrSimServerCounters c = impl_->counters;
@@ -355,13 +359,5 @@ UrSimServerCounters UrSimServer::counters() const {
   c.rtde_inputs_received = impl_->rtde.inputs_received();
   return c;
 }
-
-}  // namespace slip::hw
-
-namespace slip::hw {
-
-void UrSimServer::DropRtdeClients() { impl_->rtde.DropClients(); }
-
-void UrSimServer::SendRawToRtdeClients(const std::vector<std::uint8_t>& bytes) { impl_->rtde.SendRaw(bytes); }
 
 }  // namespace slip::hw

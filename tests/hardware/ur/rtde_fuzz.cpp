@@ -1,6 +1,7 @@
 // libFuzzer target for the RTDE re-framer and every decoder: any bytes, any chunking, never a crash,
 // and what decodes re-encodes to the same meaning. Built as a fuzzer only with clang
 // -fsanitize=fuzzer; rtde_fuzz_test.cpp runs the same function over a seeded corpus.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
