@@ -105,6 +105,13 @@ struct UrArmLink::Impl {
     return true;
   }
 
+  void SendBestEffortStop() noexcept {
+    in_values[6 * kCommand] = static_cast<double>(UrCommandWord::kStop);
+    counter = counter == 1000000000 ? 1 : counter + 1;
+    in_values[6 * kCounter] = counter;
+    rtde.SendInputs(0, in_values.data());
+  }
+
   void PrepareRobot() {
     UrDashboardClient dashboard;
     dashboard.Connect(config.host, config.dashboard_port, config.connect_timeout_s);
@@ -234,7 +241,7 @@ void UrArmLink::Connect() {
 
 void UrArmLink::Disconnect() noexcept {
   Impl& s = *impl_;
-  if (s.connected && s.config.allow_motion && !s.failed) s.Send(UrCommandWord::kStop, nullptr);
+  if (s.connected && s.config.allow_motion) s.SendBestEffortStop();
   s.rtde.Close();
   s.connected = false;
 }
@@ -267,7 +274,11 @@ bool UrArmLink::WaitState(UrArmState& out, double timeout_s) noexcept {
 bool UrArmLink::SendMotion(UrMotion motion, const std::array<double, 6>& q) noexcept {
   Impl& s = *impl_;
   if (!s.connected) return s.Fail("ur arm %s: not connected");
-  if (s.failed) return false;
+  if (s.failed) {
+    // best effort: a stop still goes out if the socket takes it (the program's watchdog is the backstop)
+    if (motion == UrMotion::kStop && s.config.allow_motion) s.SendBestEffortStop();
+    return false;
+  }
   if (motion == UrMotion::kServoJ) {
     for (double v : q) {
       if (!std::isfinite(v)) {

@@ -56,6 +56,8 @@ class UrArmLink final : public ArmLink {
   /// Fails with one line on: timeout ("... no data package within 0.016 s"), link closed, bad bytes, a
   /// protective or emergency stop reported by the robot, or the program no longer running (motion).
   bool WaitState(UrArmState& out, double timeout_s) noexcept override;
+  /// On a failed link it returns false; a kStop is then still written if the socket takes it (the
+  /// control program's watchdog stops the arm in any case). Disconnect also sends a stop.
   bool SendMotion(UrMotion motion, const std::array<double, 6>& q) noexcept override;
   std::uint64_t motion_commands_sent() const noexcept override;
   const char* failure_reason() const noexcept override;

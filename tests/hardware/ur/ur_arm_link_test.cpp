@@ -277,6 +277,29 @@ TEST_F(UrArmLinkTest, NoStateIsATimeout) {
       << link.failure_reason();
 }
 
+TEST_F(UrArmLinkTest, AfterATimeoutAStopStillReachesTheProgram) {
+  UrArmLink link(LinkConfig(true));
+  link.Connect();
+  UrArmState s;
+  ASSERT_TRUE(link.WaitState(s, 1.0));
+  ASSERT_TRUE(link.SendMotion(UrMotion::kServoJ, {0.1, 0, 0, 0, 0, 0}));
+  loop_->Pause(true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  while (link.WaitState(s, 0.02)) {
+  }
+  EXPECT_FALSE(link.SendMotion(UrMotion::kStop, {}));  // the link failed, the stop goes out anyway
+  const std::size_t before = loop_->steps().size();
+  loop_->Pause(false);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (loop_->steps().size() < before + 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const auto steps = loop_->steps();
+  ASSERT_GE(steps.size(), before + 1);
+  EXPECT_EQ(steps[before].motion, UrMotion::kStop);
+  EXPECT_EQ(steps[before].state, UrProgramState::kRunning);  // the bridge's stop, not the watchdog's
+}
+
 TEST_F(UrArmLinkTest, AClosedLinkIsReported) {
   UrArmLink link(LinkConfig(false));
   link.Connect();
