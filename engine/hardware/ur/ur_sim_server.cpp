@@ -348,6 +348,10 @@ void UrSimServer::SetSafetyMode(UrSafetyMode mode) {
   if (!SafetyAllowsMotion(mode)) impl_->StopProgram(std::string("safety mode ") + dashboard::SafetyModeName(mode));
 }
 
+void UrSimServer::DropRtdeClients() { impl_->rtde.DropClients(); }
+
+void UrSimServer::SendRawToRtdeClients(const std::vector<std::uint8_t>& bytes) { impl_->rtde.SendRaw(bytes); }
+
 UrSimServerCounters UrSimServer::counters() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   UrSimServerCounters c = impl_->counters;

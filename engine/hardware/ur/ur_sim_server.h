@@ -3,13 +3,15 @@
 // speaks RTDE (30004), accepts the bridge's control program on the primary and secondary ports
 // (30001/30002) and runs its register semantics, and answers the dashboard (29999). Each service runs
 // its own thread; the simulation loop calls PublishState / WaitForInputs / StepProgram once per
-// controller cycle. Every public method is thread-safe.
+// controller cycle, and paces itself: at real time (a cycle every 8 ms), or lock-stepped to the bridge
+// (WaitForInputs before each step). Every public method is thread-safe.
 
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/hardware/hardware_links.h"
 
@@ -101,6 +103,11 @@ class UrSimServer {
   void TriggerProtectiveStop();
   void SetSafetyMode(UrSafetyMode mode);
   UrSimServerCounters counters() const;
+
+  /// Fault injection: closes every RTDE connection (the bridge sees its link closed).
+  void DropRtdeClients();
+  /// Fault injection: writes `bytes` as they are to every started RTDE client (e.g. a malformed package).
+  void SendRawToRtdeClients(const std::vector<std::uint8_t>& bytes);
 
  private:
   struct Impl;

@@ -277,6 +277,29 @@ TEST_F(UrArmLinkTest, NoStateIsATimeout) {
       << link.failure_reason();
 }
 
+TEST_F(UrArmLinkTest, AfterATimeoutAStopStillReachesTheProgram) {
+  UrArmLink link(LinkConfig(true));
+  link.Connect();
+  UrArmState s;
+  ASSERT_TRUE(link.WaitState(s, 1.0));
+  ASSERT_TRUE(link.SendMotion(UrMotion::kServoJ, {0.1, 0, 0, 0, 0, 0}));
+  loop_->Pause(true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  while (link.WaitState(s, 0.02)) {
+  }
+  EXPECT_FALSE(link.SendMotion(UrMotion::kStop, {}));  // the link failed, the stop goes out anyway
+  const std::size_t before = loop_->steps().size();
+  loop_->Pause(false);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (loop_->steps().size() < before + 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const auto steps = loop_->steps();
+  ASSERT_GE(steps.size(), before + 1);
+  EXPECT_EQ(steps[before].motion, UrMotion::kStop);
+  EXPECT_EQ(steps[before].state, UrProgramState::kRunning);  // the bridge's stop, not the watchdog's
+}
+
 TEST_F(UrArmLinkTest, AClosedLinkIsReported) {
   UrArmLink link(LinkConfig(false));
   link.Connect();
@@ -287,6 +310,44 @@ TEST_F(UrArmLinkTest, AClosedLinkIsReported) {
   while (link.WaitState(s, 1.0)) {
   }
   EXPECT_NE(std::string(link.failure_reason()).find("connection closed by peer"), std::string::npos)
+      << link.failure_reason();
+}
+
+TEST_F(UrArmLinkTest, ADroppedConnectionFailsTheLinkAndTheWatchdogStopsTheArm) {
+  UrArmLink link(LinkConfig(true));
+  link.Connect();
+  UrArmState s;
+  ASSERT_TRUE(link.WaitState(s, 1.0));
+  ASSERT_TRUE(link.SendMotion(UrMotion::kServoJ, {0.1, 0, 0, 0, 0, 0}));
+  server_->DropRtdeClients();
+  bool failed = false;
+  for (int i = 0; i < 50 && !failed; ++i) {
+    failed = !link.WaitState(s, 1.0);
+    if (!failed) link.SendMotion(UrMotion::kServoJ, {0.1, 0, 0, 0, 0, 0});
+  }
+  ASSERT_TRUE(failed);
+  const std::string reason = link.failure_reason();
+  EXPECT_TRUE(reason.find("connection closed by peer") != std::string::npos ||
+              reason.find("Connection reset by peer") != std::string::npos)
+      << reason;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (server_->counters().watchdog_stops == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(server_->counters().watchdog_stops, 1u);
+}
+
+TEST_F(UrArmLinkTest, AMalformedPackageFailsTheLinkInOneLine) {
+  UrArmLink link(LinkConfig(false));
+  link.Connect();
+  UrArmState s;
+  ASSERT_TRUE(link.WaitState(s, 1.0));
+  loop_->Pause(true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  server_->SendRawToRtdeClients({0x00, 0x02, 'U'});
+  while (link.WaitState(s, 1.0)) {
+  }
+  EXPECT_NE(std::string(link.failure_reason()).find("package size 2 is below the 3-byte header"), std::string::npos)
       << link.failure_reason();
 }
 
@@ -307,8 +368,8 @@ TEST_F(UrArmLinkTest, ASecondMotionClientGetsInUse) {
 
 TEST_F(UrArmLinkTest, OtherProgramsAreRejectedAndCounted) {
   server_->SetRobotMode(UrRobotMode::kRunning);
-  SendUrScript("127.0.0.1", server_->secondary_port(), "def other():\n  movej([0,0,0,0,0,0])\nend\n", 1.0);
-  SendUrScript("127.0.0.1", server_->primary_port(), "stopj(2)\n", 1.0);
+  SendUrScript("127.0.0.1", server_->secondary_port(), "def other():\n  movej([0,0,0,0,0,0])\nend\n", 3.0);
+  SendUrScript("127.0.0.1", server_->primary_port(), "stopj(2)\n", 3.0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   while (server_->counters().programs_rejected < 2 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
