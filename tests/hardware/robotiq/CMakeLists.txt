@@ -14,12 +14,10 @@ target_compile_definitions(slip_hw_robotiq_pymodbus_tests PRIVATE
 slip_add_test(slip_hw_modbus_fuzz_tests unit
   SOURCES modbus_fuzz_test.cpp modbus_fuzz.cpp
   LIBS slip_hw_robotiq)
-# the URCap socket's link and server (need engine/hardware/net)
-if(TARGET slip_hw_net)
-  slip_add_test(slip_hw_robotiq_urcap_tests unit
-    SOURCES robotiq_urcap_link_test.cpp robotiq_urcap_server_test.cpp
-    LIBS slip_hw_robotiq)
-endif()
+# the URCap socket's link and server over 127.0.0.1
+slip_add_test(slip_hw_robotiq_urcap_tests unit
+  SOURCES robotiq_urcap_link_test.cpp robotiq_urcap_server_test.cpp
+  LIBS slip_hw_robotiq)
 # counts every heap call of the program: a test executable of its own
 slip_add_test(slip_hw_robotiq_allocation_tests unit
   SOURCES robotiq_link_allocation_test.cpp
