@@ -167,6 +167,48 @@ TEST(RobotiqUrcapLinkTest, UnreadableAnswerFailsConnect) {
                      ": read status: value unreadable (?) in answer 'STA ?'");
 }
 
+TEST(RobotiqUrcapLinkTest, AckWithANewlineAndAWrongAck) {
+  // a URCap version that ends ack with a newline, then one that answers something else
+  TcpListener fake = TcpListener::Bind("127.0.0.1", 0);
+  std::thread peer([&] {
+    TcpStream s;
+    ASSERT_TRUE(fake.Accept(s, 2.0));
+    char buf[256];
+    std::string got;
+    auto await = [&](const std::string& what) {
+      while (got.find(what) == std::string::npos) {
+        const std::ptrdiff_t n = s.ReadSome(buf, sizeof(buf), 1.0);
+        if (n <= 0) return false;
+        got.append(buf, static_cast<std::size_t>(n));
+      }
+      got.clear();
+      return true;
+    };
+    const std::string status = "STA 3\nOBJ 0\nFLT 0\nPRE 0\nPOS 0\nGTO 0\nACT 1\n";
+    if (!await("GET ACT\n")) return;
+    s.WriteAll(status.data(), status.size(), 1.0);
+    if (!await("GTO 1\n")) return;
+    s.WriteAll("ack\n", 4, 1.0);
+    if (!await("GET ACT\n")) return;
+    s.WriteAll(status.data(), status.size(), 1.0);
+    if (!await("GTO 1\n")) return;
+    s.WriteAll("nak", 3, 1.0);
+    s.ReadSome(buf, sizeof(buf), 1.0);
+  });
+  RobotiqUrcapLink link(Config(fake.port()));
+  link.Connect();
+  RobotiqGripperRequest r;
+  EXPECT_TRUE(link.WriteRequest(r)) << link.failure_reason();
+  RobotiqGripperStatus out;
+  EXPECT_TRUE(link.ReadStatus(out)) << link.failure_reason();  // the newline after ack is skipped
+  EXPECT_EQ(out.g_sta, 3);
+  EXPECT_FALSE(link.WriteRequest(r));
+  EXPECT_EQ(std::string(link.failure_reason()),
+            "gripper urcap 127.0.0.1:" + std::to_string(fake.port()) + ": write request: expected 'ack', got 'nak'");
+  link.Disconnect();
+  peer.join();
+}
+
 TEST(RobotiqUrcapLinkTest, UseBeforeConnect) {
   RobotiqUrcapLink link(Config(1));
   RobotiqGripperStatus out;
