@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "engine/hardware/robotiq/robotiq_register_codec.h"
+#include "engine/hardware/serial/fd_io.h"
 
 namespace slip::hw {
 namespace {
@@ -74,6 +75,8 @@ void RobotiqModbusLink::Connect() {
     Disconnect();
     throw HardwareError(where + "open: " + modbus_strerror(e));
   }
+  // an FTDI RS-485 adapter otherwise holds each reply up to 16 ms
+  (void)RequestLowLatency(modbus_get_socket(ctx_));
   failed_ = false;
   reason_[0] = '\0';
   RobotiqGripperStatus status;

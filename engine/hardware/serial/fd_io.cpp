@@ -2,7 +2,9 @@
 
 #include <cerrno>
 #include <chrono>
+#include <linux/serial.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -94,6 +96,13 @@ bool ConfigureRawTermios(int fd, unsigned baud_constant) noexcept {
   if (cfsetispeed(&t, static_cast<speed_t>(baud_constant)) != 0) return false;
   if (cfsetospeed(&t, static_cast<speed_t>(baud_constant)) != 0) return false;
   return tcsetattr(fd, TCSANOW, &t) == 0;
+}
+
+bool RequestLowLatency(int fd) noexcept {
+  serial_struct ss{};
+  if (ioctl(fd, TIOCGSERIAL, &ss) != 0) return false;
+  ss.flags |= ASYNC_LOW_LATENCY;
+  return ioctl(fd, TIOCSSERIAL, &ss) == 0;
 }
 
 }  // namespace slip::hw

@@ -23,4 +23,9 @@ bool WriteAll(int fd, const std::uint8_t* data, std::size_t size, double timeout
 /// Returns false with errno set.
 bool ConfigureRawTermios(int fd, unsigned baud_constant) noexcept;
 
+/// Asks a USB serial driver for low latency (ASYNC_LOW_LATENCY: an FTDI adapter's latency timer
+/// goes from 16 ms to 1 ms). Best effort: false where the device has no such setting (a
+/// pseudo-terminal, a CDC ACM device), which changes nothing.
+bool RequestLowLatency(int fd) noexcept;
+
 }  // namespace slip::hw

@@ -60,6 +60,7 @@ void SerialPort::Open(const std::string& path, int baud) {
     fail("lock");
   }
   if (!ConfigureRawTermios(fd, speed)) fail("configure 8N1 raw");
+  (void)RequestLowLatency(fd);
   tcflush(fd, TCIOFLUSH);
   fd_ = fd;
   path_ = path;

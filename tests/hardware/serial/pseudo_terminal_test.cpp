@@ -5,6 +5,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "engine/hardware/serial/fd_io.h"
+
 namespace slip::hw {
 namespace {
 
@@ -47,6 +49,19 @@ TEST(PseudoTerminalTest, PendingCountsWhatTheClientHasNotRead) {
   ASSERT_TRUE(pty.Write(b, sizeof(b), 1.0));
   for (int i = 0; i < 100 && pty.PendingToClient() < 5; ++i) usleep(1000);
   EXPECT_EQ(pty.PendingToClient(), 5);
+}
+
+TEST(PseudoTerminalTest, LowLatencyRequestIsRefusedHarmlessly) {
+  // a pseudo-terminal has no driver latency to lower: refused, and the line still works
+  PseudoTerminal pty;
+  const int fd = open(pty.slave_path().c_str(), O_RDWR | O_NOCTTY);
+  ASSERT_GE(fd, 0);
+  EXPECT_FALSE(RequestLowLatency(fd));
+  ASSERT_EQ(write(fd, "z", 1), 1);
+  std::uint8_t b[2];
+  EXPECT_EQ(pty.Read(b, sizeof(b), 1.0), 1);
+  close(fd);
+  EXPECT_FALSE(RequestLowLatency(-1));
 }
 
 TEST(PseudoTerminalTest, ClosedPairFails) {
