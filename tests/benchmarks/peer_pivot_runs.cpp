@@ -66,11 +66,18 @@ PivotParameters PeerOdeParameters(const PivotQuantities& q, double force, bool v
   p.mass = q.mass;
   p.com_distance = q.com_distance;
   p.inertia_about_axis = q.inertia_about_axis;
-  p.torsional_limit_per_contact = q.TorsionalLimit(force);
   p.contacts = 2;
   if (viscous) {
-    p.viscous = 2.0 * q.torsional_viscous * force;  // beta N per pad, both pads
-    p.viscous_saturation_speed = q.viscous_saturation_speed;
+    // the rig's whole pad law: breakaway, rate strengthening, limit-surface coupling
+    PivotPadContact pad;
+    pad.rubber = q.rubber;
+    pad.static_friction = q.friction;
+    pad.normal_force = force;
+    pad.patch_mean_radius = q.patch_mean_radius;
+    pad.limit_surface = q.limit_surface;
+    p.pad = pad;
+  } else {
+    p.torsional_limit_per_contact = q.TorsionalLimit(force);
   }
   return p;
 }
@@ -158,9 +165,10 @@ LoopSpeed TimeRigPivot(const PeerTask& task, double force, double window, double
 }
 
 double OdeSlipForce(const PivotQuantities& q, const PeerTask& task) {
-  // bracket: no torsion turns it; the force whose Coulomb torsion balances gravity at the tilt holds it
-  PivotParameters p = PeerOdeParameters(q, 1.0, true);
-  double lo = 0.0, hi = CriticalTorsionalLimit(p, task.tilt) / q.TorsionalLimit(1.0);
+  // bracket: no torsion turns it; twice the force whose static torsion balances gravity at the tilt
+  // holds it (the limit-surface share under the weight stays above one half there)
+  PivotParameters p = PeerOdeParameters(q, 1.0, false);
+  double lo = 0.0, hi = 2.0 * CriticalTorsionalLimit(p, task.tilt) / q.TorsionalLimit(1.0);
   while (hi - lo > 1e-4 * hi) {
     const double mid = 0.5 * (lo + hi);
     (RunOdePivot(q, task, mid, true).t150 >= 0.0 ? lo : hi) = mid;

@@ -45,8 +45,8 @@ PinchPeerSpec PeerSpec(const PeerTask& task);
 /// The rig's pivot quantities for the task (what the ODE takes).
 PivotQuantities PeerPivotQuantities(const PeerTask& task);
 
-/// The pivot ODE at a per-pad grip force: Coulomb torsion of both pads, plus the rig's viscous
-/// rubber torsion when `viscous`.
+/// The pivot ODE at a per-pad grip force: the rig's whole pad law when `viscous` (breakaway, rate
+/// strengthening, limit-surface coupling), else Coulomb torsion of both pads only.
 PivotParameters PeerOdeParameters(const PivotQuantities& q, double force, bool viscous);
 
 PivotRun RunMujocoPivot(const PinchPeerSpec& spec, const PeerTask& task, double force);
@@ -60,7 +60,7 @@ LoopSpeed TimeRigPivot(const PeerTask& task, double force, double window, double
 
 /// The largest per-pad force [N] at which the ODE (with the rig's laws) still turns past 150 deg
 /// within the task's slip time, so every model turns at it and below: a bisection to 1e-4 relative.
-/// (The Coulomb breakaway is higher, but there the rig's viscous torsion turns it too slowly.)
+/// (Above it the static limit, shrunk by the weight's shear, holds the object at the tilt.)
 double OdeSlipForce(const PivotQuantities& q, const PeerTask& task);
 
 }  // namespace slip
