@@ -122,6 +122,11 @@ evaluate() {
   mkdir -p "$out/evaluation"
   "$slipsim" evaluate --model "$out/model.pt" --objects all --trials "$trials" --target-deg 90 \
     --baselines --seed "$seed" --jobs "$jobs" --json > "$out/evaluation/stopping.json"
+  # the training objects at the paper's other targets
+  for target in 45 135; do
+    "$slipsim" evaluate --model "$out/model.pt" --objects train_a,train_b --trials "$trials" --target-deg "$target" \
+      --seed "$seed" --jobs "$jobs" --json > "$out/evaluation/stopping_$target.json"
+  done
 }
 
 dynamic() {
@@ -158,7 +163,7 @@ step 5 "analyze the DPM on the test split (500 MC passes)" analyze "$out/model.w
 step 6 "lookahead sweep on the training objects, the calibration file" calibrate \
   "$out/model.weights.json $out/gridsearch $root/assets/objects $root/tools/write_calibration.py" -- calibrate
 export SLIPSIM_CALIBRATION="$calibration"
-step 7 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines" evaluate \
+step 7 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines; 45 and 135 deg" evaluate \
   "$out/model.weights.json $calibration $root/assets/objects" -- evaluate
 step 8 "dynamic experiments and the headless benchmark" dynamic "$out/model.weights.json $calibration $root/scenes" -- dynamic
 step 9 "frame strips of the experiments (headless EGL)" strips \

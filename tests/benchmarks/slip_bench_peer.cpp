@@ -195,8 +195,10 @@ int Main(int argc, char** argv) {
                        {"friction", spec.friction},
                        {"patch_mean_radius_m", spec.patch_mean_radius},
                        {"mujoco_torsional_friction_m", spec.TorsionalFriction()},
-                       {"rig_torsional_viscous_m_s_per_rad", q.torsional_viscous},
-                       {"rig_viscous_saturation_rad_per_s", q.viscous_saturation_speed}};
+                       {"rig_kinetic_ratio", q.rubber.kinetic_ratio},
+                       {"rig_rate_strengthening", q.rubber.rate_strengthening},
+                       {"rig_reference_slip_speed_m_s", q.rubber.reference_speed},
+                       {"rig_limit_surface", q.limit_surface}};
   out["ode_slip_force_n"] = slip_force;
   out["mujoco_breakaway_force_n"] = PeerBreakawayForce(spec);
   for (double factor : kFactors) {
@@ -227,7 +229,7 @@ int Main(int argc, char** argv) {
   }
   std::printf("x rt wall / cpu: simulated s per wall-clock / per thread-CPU s of the stepping loop, repeated from the "
               "release\n");
-  std::printf("ODE: Coulomb torsion of both pads + the rig's viscous rubber torsion; ODE coulomb: Coulomb alone "
+  std::printf("ODE: the rig's pad law (breakaway, rate strengthening, limit surface); ODE coulomb: Coulomb alone "
               "(MuJoCo's law, without its elliptic coupling to the tangential load)\n");
 
   if (step_benchmarks) {

@@ -30,7 +30,7 @@ TEST(SlipProcedureTest, OpeningUnitsLowerTheForceGraduallyAndLargerOpeningsSlipF
   EXPECT_GT(last_force, 0.0);
   // in force mode, a looser grip turns the object faster (monotonic)
   double last_time = 0.0;
-  for (double force : {1.1, 0.95, 0.8}) {
+  for (double force : {3.5, 3.0, 2.5}) {
     SlipProcedureConfig p;
     p.grip_force = force;
     p.seconds = 8.0;

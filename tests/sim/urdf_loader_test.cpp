@@ -245,7 +245,7 @@ TEST(UrdfLoaderTest, ContactSidecarSetsTheMaterialAndRejectsUnknownKeys) {
     EXPECT_EQ(std::string(e.what()),
               sidecar + ":4: key 'friction': unknown key in 'b': expected one of contact_damping_n_s_per_m, "
                         "contact_stiffness_n_per_m, deformable, lateral_friction, patch_length_mm, patch_width_mm, "
-                        "restitution, rolling_friction_m, spinning_friction_m");
+                        "restitution, rolling_friction_m, rubber, spinning_friction_m");
   }
   dir.Write("obj.contact.yaml", "format: slipsim-contact-1\nlinks:\n  b:\n    lateral_friction: -1\n");
   EXPECT_THROW(LoadUrdf(file), ConfigError);

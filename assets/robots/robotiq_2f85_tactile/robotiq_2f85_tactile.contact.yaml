@@ -14,8 +14,8 @@ links:
     patch_width_mm: 22.0
     deformable: true
     rubber:
-      kinetic_ratio: 0.400
-      rate_strengthening: 6.500
+      kinetic_ratio: 0.300
+      rate_strengthening: 7.000
       reference_slip_speed_mm_s: 30.000
   right_pad:
     lateral_friction: 1.00
@@ -28,6 +28,6 @@ links:
     patch_width_mm: 22.0
     deformable: true
     rubber:
-      kinetic_ratio: 0.400
-      rate_strengthening: 6.500
+      kinetic_ratio: 0.300
+      rate_strengthening: 7.000
       reference_slip_speed_mm_s: 30.000

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "controllers/builtin_controllers.h"
+#include "engine/scenario/calibration.h"
 #include "engine/scenario/experiment.h"
 
 namespace slip {
@@ -21,7 +22,7 @@ TEST(HoldOrientationTest, KeepsTheWorldOrientationWhileTheWristTurnsNinetyDegree
   c.robot.duration = 8.0;
   c.controller = "hold_orientation";
   c.params.Set("estimator", "oracle");
-  c.params.Set("open_units", "9");
+  c.params.Set("open_units", std::to_string(ActiveCalibration().OpeningUnits("train_b").value()));
   Experiment e(c, BuiltinControllers());
   const ExperimentMetrics m = e.Run();
   ASSERT_FALSE(m.failed) << m.failure;
