@@ -16,8 +16,8 @@ namespace slip {
 
 struct RubberPadFriction {
   double kinetic_ratio = 0.3;       ///< kappa = mu_k / mu_s at vanishing slip speed [-]
-  double rate_strengthening = 7.0;  ///< c: rise of mu / mu_s per e-fold of slip speed above v0 [-]
-  double reference_speed = 0.03;    ///< v0: slip speed where the linear rise turns logarithmic [m/s]
+  double rate_strengthening = 24.0; ///< c: rise of mu / mu_s per e-fold of slip speed above v0 [-]
+  double reference_speed = 0.1;     ///< v0: slip speed where the linear rise turns logarithmic [m/s]
 };
 
 /// mu / mu_s while sliding at patch slip speed `slip_speed` [m/s] (its magnitude is used).

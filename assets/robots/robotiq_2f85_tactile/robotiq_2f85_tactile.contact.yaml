@@ -15,8 +15,8 @@ links:
     deformable: true
     rubber:
       kinetic_ratio: 0.300
-      rate_strengthening: 7.000
-      reference_slip_speed_mm_s: 30.000
+      rate_strengthening: 24.000
+      reference_slip_speed_mm_s: 100.000
   right_pad:
     lateral_friction: 1.00
     spinning_friction_m: 0.000000
@@ -29,5 +29,5 @@ links:
     deformable: true
     rubber:
       kinetic_ratio: 0.300
-      rate_strengthening: 7.000
-      reference_slip_speed_mm_s: 30.000
+      rate_strengthening: 24.000
+      reference_slip_speed_mm_s: 100.000
