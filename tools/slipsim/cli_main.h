@@ -1,6 +1,7 @@
 #pragma once
 // How slipsim's programs end: --help and --version exit 0, a usage error or bad input (ConfigError)
-// prints one clear line and exits 2.
+// prints one clear line and exits 2; a command that ran and failed throws CLI::RuntimeError(code)
+// after printing its own line, and the program exits with that code.
 
 #include <CLI/CLI.hpp>
 
@@ -14,6 +15,8 @@ namespace slip::cli {
 inline int ParseAndRun(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
