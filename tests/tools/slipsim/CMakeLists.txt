@@ -14,3 +14,8 @@ set_tests_properties(slipsim_cli PROPERTIES LABELS scene)
 # "Bring your own object" (README): a plain URDF through every command
 add_test(NAME slipsim_own_object COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/own_object_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
 set_tests_properties(slipsim_own_object PROPERTIES LABELS scene)
+
+# The simulated cell behind `slipsim serve` (requests in, state packages out), without sockets.
+slip_add_test(slip_sim_cell_tests sim
+  SOURCES sim_cell_test.cpp ${SLIPSIM_SRC}/sim_cell.cpp
+  LIBS slip_scenario slip_sim slip_core nlohmann_json::nlohmann_json)
