@@ -24,6 +24,21 @@ Eigen::Isometry3d PoseFromTcp(const std::array<double, 6>& p) noexcept {
   return X;
 }
 
+// the grasp frame with its x axis (the grasp axis) and origin kept, z = the base's up (z) in tool0
+// at the start pose made perpendicular to x (as the simulator sets it up at its start pose)
+Eigen::Isometry3d GraspFrameUprightAt(const Eigen::Isometry3d& X_TG, const Eigen::Isometry3d& X_BT) noexcept {
+  const Eigen::Vector3d x = X_TG.linear().col(0).normalized();
+  Eigen::Vector3d z = X_BT.linear().transpose() * Eigen::Vector3d::UnitZ();
+  z -= z.dot(x) * x;
+  if (z.norm() < 1e-9) return X_TG;  // the grasp axis points up: keep the gripper's own frame
+  z.normalize();
+  Eigen::Isometry3d out = X_TG;
+  out.linear().col(0) = x;
+  out.linear().col(1) = z.cross(x);
+  out.linear().col(2) = z;
+  return out;
+}
+
 bool SafetyModeAllowsMotion(std::int32_t mode) noexcept {
   return mode == static_cast<std::int32_t>(UrSafetyMode::kNormal) ||
          mode == static_cast<std::int32_t>(UrSafetyMode::kReduced);
@@ -147,6 +162,11 @@ void HardwareRobot::Connect() {
   t0_ = state_.timestamp;
   const Eigen::Isometry3d X_BT = PoseFromTcp(state_.actual_tcp_pose);
   R_BT_start_ = X_BT.linear();
+  // the grasp frame's z: the object's upright direction (against gravity, base z up) at this start pose
+  config_.description.X_tool_grasp = GraspFrameUprightAt(config_.description.X_tool_grasp, X_BT);
+  servo_description_.X_tool_grasp = config_.description.X_tool_grasp;
+  servo_ = ToolRotationServo(servo_description_, UrKinematics());
+  limits_ = ClientLimits(config_.description, config_.limits, config_.description.tick_rate_hz);
   servo_.Reset(X_BT, state_.actual_q);
   limits_.Reset(X_BT, state_.actual_q);
   fresh_ = true;

@@ -68,6 +68,8 @@ class HardwareRobot final : public RobotInterface {
                 std::unique_ptr<TactileLink> tactile, const HardwareRobotConfig& config);
   ~HardwareRobot() override;
 
+  /// The configured description; after Connect the grasp frame's z is the object's upright direction
+  /// at the arm's actual start pose (the grasp axis and origin are the gripper's).
   RobotDescription Describe() const override { return config_.description; }
   /// Connects the three links (HardwareError on any), checks the granted RTDE frequency and that the
   /// fingers are open, and captures the tactile baseline while the arm holds.
