@@ -1,0 +1,60 @@
+#pragma once
+// `slipsim bridge`: a controller on the real robot through HardwareRobot (UR RTDE + the control
+// program, the 2F-85 over the URCap socket or Modbus RTU, the fingertips' serial stream). A dry run
+// by default: it connects, reads everything, runs the controller and logs what it would send, and
+// sends no motion (no control program either); --allow-motion sends. Exit codes: 0 the episode
+// finished, 2 bad input (options, scene, model), 3 the episode stopped (a safety stop, a stale or
+// broken link: one line says why), 4 a device could not be connected.
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include "engine/core/controller_params.h"
+#include "engine/hardware/robot/hardware_robot.h"
+#include "engine/scenario/episode.h"
+
+namespace slip::cli {
+
+constexpr int kBridgeExitStopped = 3;
+constexpr int kBridgeExitConnect = 4;
+
+struct BridgeOptions {
+  std::string scene;
+  std::vector<std::string> set;
+  std::string robot_ip;
+  int rtde_port = 30004, secondary_port = 30002, dashboard_port = 29999, urcap_port = 63352;
+  std::string gripper = "urcap";
+  std::string tactile;
+  std::string controller;
+  std::vector<std::string> params;
+  std::string model;
+  std::string csv;
+  bool allow_motion = false;
+  double duration = -1.0;           // [s]; < 0: the scene's
+  double frequency_hz = 0.0;        // [Hz]; 0: the scene's control rate
+  double workspace_m = 0.35;        // [m]
+  double max_tool_rotation_deg = 180.0;
+  double tactile_grace_ms = 0.0;    // [ms]
+  bool quiet = false;
+};
+
+/// What the bridge runs: the controller and its parameters, the events, the goal and the robot's
+/// configuration (its description from the arm's and gripper's URDFs).
+struct BridgeSetup {
+  std::string name;
+  std::string controller;
+  ControllerParams params;
+  std::vector<EpisodeEvent> events;
+  double target = 0.0;  // [rad]
+  hw::HardwareRobotConfig robot;
+};
+
+/// Throws ConfigError on bad options or a bad scene.
+BridgeSetup BridgeSetupFromOptions(const BridgeOptions& options);
+/// Runs the episode; returns the exit code (0, kBridgeExitStopped, kBridgeExitConnect).
+int RunBridge(const BridgeOptions& options);
+void AddBridgeCommand(CLI::App& app);
+
+}  // namespace slip::cli
