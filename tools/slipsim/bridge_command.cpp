@@ -40,9 +40,14 @@ BridgeSetup BridgeSetupFromOptions(const BridgeOptions& o) {
   BridgeSetup setup;
   ExperimentConfig experiment;
   if (!o.scene.empty()) {
-    const SceneConfig scene = LoadScene(o.scene, o.set);
+    SceneConfig scene = LoadScene(o.scene, o.set);
     if (!scene.experiment)
       throw ConfigError(o.scene + ": the bridge needs a scene with an 'experiment' block (scenes/stop/, scenes/dynamic/)");
+    // another controller than the scene's: its parameters do not carry over (the experiment's do), as in `run`
+    if (!o.controller.empty() && o.controller != scene.controller->name) {
+      scene.controller->name = o.controller;
+      scene.controller->params.clear();
+    }
     experiment = ExperimentConfigFromScene(scene);
     setup.name = scene.name;
   } else {
@@ -51,7 +56,7 @@ BridgeSetup BridgeSetupFromOptions(const BridgeOptions& o) {
     experiment.robot.duration = 10.0;
     setup.name = o.controller;
   }
-  if (!o.controller.empty() && o.controller != experiment.controller) {
+  if (!o.controller.empty() && o.controller != experiment.controller) {  // no scene
     experiment.controller = o.controller;
     experiment.params = ControllerParams({}, "--controller " + o.controller);
   }
@@ -75,6 +80,7 @@ BridgeSetup BridgeSetupFromOptions(const BridgeOptions& o) {
   r.duration = o.duration >= 0.0 ? o.duration : experiment.robot.duration;
   r.baseline_frames = experiment.robot.baseline_frames;
   r.tactile_grace = o.tactile_grace_ms * 1e-3;
+  r.stale_arm_cycles = o.stale_arm_cycles;
   r.limits.workspace_half_extent = o.workspace_m;
   r.limits.max_tool_rotation = o.max_tool_rotation_deg * kDegToRad;
   return setup;
@@ -133,9 +139,9 @@ int RunBridge(const BridgeOptions& o) {
   if (!o.csv.empty()) recorder.WriteCsv(o.csv);
   const hw::ClientLimitStats& limits = robot.limits().stats();
   if (limits.total() > 0)
-    Line(fmt::format("client limits: {} speed, {} acceleration shortened; {} joint-limit, {} workspace, {} tool-rotation, "
-                     "{} non-finite holds; latest: {}",
-                     limits.speed_limited, limits.acceleration_limited, limits.joint_limit_holds, limits.workspace_holds,
+    Line(fmt::format("client limits: {} steps shortened to the speed limit; {} acceleration, {} joint-limit, {} workspace, "
+                     "{} tool-rotation, {} non-finite holds; latest: {}",
+                     limits.speed_limited, limits.acceleration_holds, limits.joint_limit_holds, limits.workspace_holds,
                      limits.tool_rotation_holds, limits.non_finite_holds, robot.limits().last_event()));
   const hw::HardwareRobotStats& stats = robot.stats();
   const std::string counts =
@@ -182,6 +188,9 @@ void AddBridgeCommand(CLI::App& app) {
   cmd->add_option("--tactile-grace-ms", o->tactile_grace_ms,
                   "Wait this long after each arm state for a tactile frame (0 on the robot; a lock-stepped serve: 5)")
       ->check(CLI::Range(0.0, 20.0));
+  cmd->add_option("--stale-arm-cycles", o->stale_arm_cycles,
+                  "RTDE cycles without a state before the stop (2; more only for a slow simulator on a busy machine)")
+      ->check(CLI::Range(1, 100));
   cmd->add_flag("--quiet", o->quiet, "No line per command change");
   AddObjectDefaultsOptions(cmd);
   cmd->callback([o] {

@@ -37,6 +37,7 @@ struct BridgeOptions {
   double workspace_m = 0.35;        // [m]
   double max_tool_rotation_deg = 180.0;
   double tactile_grace_ms = 0.0;    // [ms]
+  int stale_arm_cycles = 2;
   bool quiet = false;
 };
 

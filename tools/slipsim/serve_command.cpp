@@ -111,7 +111,9 @@ void RunServe(const ServeOptions& o) {
   Clock::time_point connected_since{};  // when the first RTDE client came (lock-step waits from then)
   bool connected = false;
   auto deadline = Clock::now();
+  std::uint64_t inputs_at_publish = 0;  // input packages counted just before the latest publish
   auto publish = [&] {
+    inputs_at_publish = ur.counters().rtde_inputs_received;
     bank.SetStatus(cell.gripper_status());
     if (cell.tactile_fresh() && !Due(o.tactile_stall_at, cell.time())) fingertips.Publish(cell.tactile_frame());
     if (!ur_dropped) ur.PublishState(cell.ArmState(0));
@@ -170,7 +172,7 @@ void RunServe(const ServeOptions& o) {
     }
     if (streaming && !ur_dropped) {
       const bool arrived = ur.WaitForInputs(o.lock_step_timeout);
-      if (!arrived || ur.counters().rtde_inputs_received == inputs_before) {
+      if (!arrived || ur.counters().rtde_inputs_received == inputs_at_publish) {
         Note(fmt::format("client inputs stopped at t = {:.3f} s: real time for {:.2f} s more", t, o.linger));
         streaming = false;
         client_left = true;
@@ -194,7 +196,7 @@ void RunServe(const ServeOptions& o) {
     request_writes = writes;
     if (step.state == hw::UrProgramState::kWatchdogStop) cell.StopArm();
     cell.Tick(step.motion, step.q, gripper_changed, bank.Request());
-    if (ur.counters().rtde_inputs_received != inputs_before) {
+    if (ur.counters().rtde_inputs_received != inputs_at_publish) {
       client_angle = cell.Summary().final_angle;
       client_time = cell.time();
     }

@@ -120,6 +120,13 @@ void HardwareRobot::Connect() {
   bool have_status = false;
   const auto start = std::chrono::steady_clock::now();
   const double wait = config_.stale_arm_cycles * period_;
+  // a hold before each state: each state then answers a request (a lock-stepped server advances on
+  // requests)
+  if (!arm_->SendMotion(UrMotion::kHold, state_.actual_q)) {
+    const std::string why = arm_->failure_reason();
+    Disconnect();
+    throw HardwareError("arm: " + why);
+  }
   while (!baseline_.ready()) {
     if (!arm_->WaitState(state_, wait)) {
       const std::string why = arm_->failure_reason();
@@ -131,11 +138,12 @@ void HardwareRobot::Connect() {
       Disconnect();
       throw HardwareError("gripper: " + why);
     }
-    if (!have_status && gripper_status_.g_po > config_.open_position_max) {
-      const int po = gripper_status_.g_po;
+    const bool touching = gripper_status_.g_obj == static_cast<std::uint8_t>(GripperObjectStatus::kStoppedOpening) ||
+                          gripper_status_.g_obj == static_cast<std::uint8_t>(GripperObjectStatus::kStoppedClosing);
+    if (!have_status && touching) {
+      const int obj = gripper_status_.g_obj;
       Disconnect();
-      throw HardwareError("gripper: the fingers are not open (gPO = " + std::to_string(po) +
-                          ", at most " + std::to_string(config_.open_position_max) +
+      throw HardwareError("gripper: the fingers touch something (gOBJ = " + std::to_string(obj) +
                           "): open them before connecting, the tactile baseline needs the pads free");
     }
     have_status = true;
@@ -146,6 +154,7 @@ void HardwareRobot::Connect() {
       throw HardwareError("tactile: " + why);
     }
     if (fresh) baseline_.Add(frame_);
+    if (baseline_.ready()) break;  // no request after the last state: the episode's first write is next
     if (!arm_->SendMotion(UrMotion::kHold, state_.actual_q)) {
       const std::string why = arm_->failure_reason();
       Disconnect();
@@ -251,6 +260,7 @@ IoStatus HardwareRobot::Read(Observation& obs) noexcept {
     stale_tactile_ = fresh ? 0 : stale_tactile_ + 1;
   }
   first_read_ = false;
+  limits_.Measure(state_.actual_qd);
   ++stats_.ticks;
   Fill(obs);
   if (!SafetyModeAllowsMotion(state_.safety_mode))
@@ -309,7 +319,6 @@ IoStatus HardwareRobot::Write(const Command& cmd) noexcept {
       if (servo_.Update(state_.actual_q, target)) {
         sent = SendServo(target);
       } else {
-        limits_.NoteHold();
         sent = arm_->SendMotion(UrMotion::kHold, state_.actual_q);
       }
       break;

@@ -39,12 +39,12 @@ struct HardwareRobotConfig {
   double duration = 10.0;            ///< [s] episode length after Connect; then Read says kFinished
   int baseline_frames = 5;           ///< tactile frames averaged into the open-gripper baseline at Connect
   double baseline_timeout = 2.0;     ///< [s] Connect fails when the baseline takes longer
-  int stale_arm_cycles = 2;          ///< RTDE cycles without a state before the arm is stopped
+  int stale_arm_cycles = 2;          ///< RTDE cycles without a state before the arm is stopped (more only
+                                     ///< where the state comes from a slow simulator on a shared machine)
   int stale_tactile_ticks = 3;       ///< ticks in a row without a fresh tactile frame before the stop
   /// [s] after the arm state, how long Read polls the tactile link when no fresh frame is there yet
   /// (0: not at all; a lock-stepped simulator sends the tick's frame just before its state)
   double tactile_grace = 0.0;
-  std::uint8_t open_position_max = 30;  ///< gPO at Connect must be at most this (fingers open) [0..255]
   std::uint8_t stop_close_speed = 255;  ///< rSP of the stop's close when no request was written yet
   std::uint8_t stop_close_force = 255;  ///< rFR of the stop's close when no request was written yet
 };
@@ -72,7 +72,8 @@ class HardwareRobot final : public RobotInterface {
   /// at the arm's actual start pose (the grasp axis and origin are the gripper's).
   RobotDescription Describe() const override { return config_.description; }
   /// Connects the three links (HardwareError on any), checks the granted RTDE frequency and that the
-  /// fingers are open, and captures the tactile baseline while the arm holds.
+  /// pads touch nothing (gOBJ: not stopped by contact), and captures the tactile baseline while the
+  /// arm holds.
   void Connect() override;
   void Disconnect() noexcept override;
   IoStatus Read(Observation& obs) noexcept override;

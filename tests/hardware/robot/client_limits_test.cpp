@@ -27,7 +27,7 @@ class ClientLimitsTest : public ::testing::Test {
 TEST_F(ClientLimitsTest, ASmallStepAtRestPassesUnchanged) {
   ClientLimits limits = Make();
   JointTargets t = kFakeStartJoints;
-  t[5] += 1e-3;  // 0.1 rad/s after one cycle: within 14 rad/s^2 * 10 ms
+  t[5] += 1e-3;  // 0.1 rad/s
   const JointTargets asked = t;
   ASSERT_TRUE(limits.Apply(t, 0.0));
   EXPECT_EQ(t, asked);
@@ -35,36 +35,43 @@ TEST_F(ClientLimitsTest, ASmallStepAtRestPassesUnchanged) {
   EXPECT_STREQ(limits.last_event(), "");
 }
 
-TEST_F(ClientLimitsTest, AccelerationRampsTheSpeedUpAndTheSpeedLimitCapsIt) {
+TEST_F(ClientLimitsTest, TheSpeedLimitShortensTheStep) {
   ClientLimits limits = Make();
-  const double dv = description_.joint_acceleration_limit * 0.01;  // [rad/s] per cycle
+  const double step_max = description_.joint_speed_limit * 0.01;  // [rad] per cycle
   JointTargets t = kFakeStartJoints;
-  double previous = t[5];
-  for (int i = 1; i <= 40; ++i) {  // up to the speed limit after 23 cycles, then at it
+  for (int i = 1; i <= 20; ++i) {
     JointTargets ask = t;
-    ask[5] += 1.0;  // far more than the speed limit allows
+    ask[5] += 1.0;  // far more than one cycle at the speed limit
+    ask[4] += 0.5 * step_max;  // within it: unchanged
     ASSERT_TRUE(limits.Apply(ask, i * 0.01));
-    const double v = (ask[5] - previous) / 0.01;
-    EXPECT_LE(v, std::min(i * dv, description_.joint_speed_limit) + 1e-9) << "cycle " << i;
-    EXPECT_GE(v, std::min(i * dv, description_.joint_speed_limit) - 1e-9) << "cycle " << i;
-    previous = ask[5];
+    EXPECT_NEAR(ask[5] - t[5], step_max, 1e-12) << "cycle " << i;
+    EXPECT_NEAR(ask[4] - t[4], 0.5 * step_max, 1e-12) << "cycle " << i;
     t = ask;
   }
-  EXPECT_GT(limits.stats().acceleration_limited, 0);
-  EXPECT_GT(limits.stats().speed_limited, 0);
-  EXPECT_NE(std::strstr(limits.last_event(), "limit"), nullptr) << limits.last_event();
+  EXPECT_EQ(limits.stats().speed_limited, 20);
+  EXPECT_NE(std::strstr(limits.last_event(), "speed limit"), nullptr) << limits.last_event();
 }
 
-TEST_F(ClientLimitsTest, SlowingDownIsNotLimited) {
+TEST_F(ClientLimitsTest, AnArmAcceleratingPastTheLimitHolds) {
   ClientLimits limits = Make();
+  const double a = description_.joint_acceleration_limit;
+  JointTargets qd{};
+  limits.Measure(qd);
+  qd[1] = 1.05 * a * 0.01;  // within the limit and its 10 % measurement tolerance
+  limits.Measure(qd);
   JointTargets t = kFakeStartJoints;
-  for (int i = 0; i < 30; ++i) {
-    t[5] += 0.01;  // up to 1 rad/s (the ramp shortens the first steps)
-    ASSERT_TRUE(limits.Apply(t, i * 0.01));
-  }
-  JointTargets same = t;  // stop at once
-  ASSERT_TRUE(limits.Apply(same, 0.3));
-  EXPECT_EQ(same, t);
+  t[1] += 1e-3;
+  EXPECT_TRUE(limits.Apply(t, 0.01));
+  EXPECT_NEAR(limits.measured_acceleration(), 1.05 * a, 1e-9);
+  qd[1] += 1.2 * a * 0.01;  // 20 % past it
+  limits.Measure(qd);
+  JointTargets u = t;
+  u[1] += 1e-3;
+  EXPECT_FALSE(limits.Apply(u, 0.02));
+  EXPECT_EQ(limits.stats().acceleration_holds, 1);
+  EXPECT_NE(std::strstr(limits.last_event(), "accelerated"), nullptr) << limits.last_event();
+  limits.Measure(qd);  // steady again
+  EXPECT_TRUE(limits.Apply(u, 0.03));
 }
 
 TEST_F(ClientLimitsTest, TargetsOutsideTheJointLimitsOrNotFiniteHold) {

@@ -213,7 +213,7 @@ TEST(HardwareRobotTest, ConnectRefusesAnotherRtdeFrequency) {
   }
 }
 
-// a gripper whose fingers stand closed
+// a gripper whose fingers stand on an object
 class ClosedGripper final : public GripperLink {
  public:
   void Connect() override {}
@@ -221,20 +221,21 @@ class ClosedGripper final : public GripperLink {
   bool WriteRequest(const RobotiqGripperRequest&) noexcept override { return true; }
   bool ReadStatus(RobotiqGripperStatus& out) noexcept override {
     out = RobotiqGripperStatus{};
-    out.g_po = 230;
+    out.g_gto = 1;
+    out.g_obj = static_cast<std::uint8_t>(GripperObjectStatus::kStoppedClosing);
     return true;
   }
   const char* failure_reason() const noexcept override { return ""; }
 };
 
-TEST(HardwareRobotTest, ConnectRefusesClosedFingers) {
+TEST(HardwareRobotTest, ConnectRefusesFingersThatTouchSomething) {
   HardwareRobot robot(std::make_unique<FakeArmLink>(), std::make_unique<ClosedGripper>(),
                       std::make_unique<FakeTactileLink>(), TestConfig());
   try {
     robot.Connect();
-    FAIL() << "connected with the fingers closed";
+    FAIL() << "connected with the fingers on an object";
   } catch (const HardwareError& e) {
-    EXPECT_NE(std::string(e.what()).find("gPO = 230"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gOBJ = 2"), std::string::npos) << e.what();
   }
 }
 
