@@ -8,6 +8,7 @@
 #include "engine/core/config_error.h"
 #include "tools/slipsim/analyze_command.h"
 #include "tools/slipsim/bench_command.h"
+#include "tools/slipsim/bridge_command.h"
 #include "tools/slipsim/collect_command.h"
 #include "tools/slipsim/evaluate_command.h"
 #include "tools/slipsim/inspect_command.h"
@@ -15,6 +16,7 @@
 #include "tools/slipsim/objects_command.h"
 #include "tools/slipsim/render_command.h"
 #include "tools/slipsim/run_command.h"
+#include "tools/slipsim/serve_command.h"
 #include "tools/slipsim/slip_command.h"
 #include "tools/slipsim/train_command.h"
 #include "tools/slipsim/training_program.h"
@@ -40,5 +42,7 @@ int main(int argc, char** argv) {
   slip::cli::AddAnalyzeCommand(app);
   slip::cli::AddBenchCommand(app);
   slip::cli::AddEvaluateCommand(app);
+  slip::cli::AddServeCommand(app);
+  slip::cli::AddBridgeCommand(app);
   return slip::cli::ParseAndRun(app, argc, argv);
 }

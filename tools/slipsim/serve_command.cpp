@@ -70,10 +70,18 @@ void RunServe(const ServeOptions& o) {
   robot.oracle = false;
   const double period = 1.0 / robot.tick_rate_hz;
 
-  SimCell cell(robot);
-  cell.Connect();
+  // lock-step: a second cell, built alike, takes over at the client's first command, so the episode's
+  // physics starts from the state `slipsim run` starts from, whatever the client did while connecting
+  // (its handshake and tactile baseline take a varying number of ticks)
+  auto cell = std::make_unique<SimCell>(robot);
+  cell->Connect();
+  std::unique_ptr<SimCell> fresh;
+  if (o.lock_step) {
+    fresh = std::make_unique<SimCell>(robot);
+    fresh->Connect();
+  }
   hw::GripperRegisterBank bank;
-  bank.SetStatus(cell.gripper_status());
+  bank.SetStatus(cell->gripper_status());
 
   hw::UrSimServerConfig ur_config;
   ur_config.bind_address = o.bind;
@@ -114,17 +122,17 @@ void RunServe(const ServeOptions& o) {
   std::uint64_t inputs_at_publish = 0;  // input packages counted just before the latest publish
   auto publish = [&] {
     inputs_at_publish = ur.counters().rtde_inputs_received;
-    bank.SetStatus(cell.gripper_status());
-    if (cell.tactile_fresh() && !Due(o.tactile_stall_at, cell.time())) fingertips.Publish(cell.tactile_frame());
-    if (!ur_dropped) ur.PublishState(cell.ArmState(0));
+    bank.SetStatus(cell->gripper_status());
+    if (cell->tactile_fresh() && !Due(o.tactile_stall_at, cell->time())) fingertips.Publish(cell->tactile_frame());
+    if (!ur_dropped) ur.PublishState(cell->ArmState(0));
   };
   bool published_first = false;
   if (!o.lock_step) {
     publish();
     published_first = true;
   }
-  while (!g_interrupted && !cell.ended()) {
-    const double t = cell.time();
+  while (!g_interrupted && !cell->ended()) {
+    const double t = cell->time();  // the episode's clock (faults, duration)
     if (o.duration >= 0.0 && t + 1e-9 >= o.duration) break;
     if (client_left && t - left_at + 1e-9 >= o.linger) break;
     // faults due now
@@ -194,14 +202,25 @@ void RunServe(const ServeOptions& o) {
     const std::uint64_t writes = bank.request_writes();
     const bool gripper_changed = writes != request_writes;
     request_writes = writes;
-    if (step.state == hw::UrProgramState::kWatchdogStop) cell.StopArm();
-    cell.Tick(step.motion, step.q, gripper_changed, bank.Request());
-    if (ur.counters().rtde_inputs_received != inputs_at_publish) {
-      client_angle = cell.Summary().final_angle;
-      client_time = cell.time();
+    const hw::RobotiqGripperRequest request = bank.Request();
+    const bool commands = step.motion != hw::UrMotion::kHold ||
+                          (gripper_changed && request.r_act == 1 && request.r_gto == 1);
+    if (fresh && commands) {
+      Note(fmt::format("the client's first command at t = {:.3f} s ({}): the episode's physics starts here", cell->clock(),
+                       step.motion != hw::UrMotion::kHold
+                           ? std::string(step.motion == hw::UrMotion::kStop ? "stopj" : "servoj")
+                           : fmt::format("gripper rPR {} rSP {} rFR {}", request.r_pr, request.r_sp, request.r_fr)));
+      fresh->SetClockOffset(cell->clock());
+      cell = std::move(fresh);
     }
-    if (!delayed && Due(o.delay_at, cell.time())) {
-      Note(fmt::format("fault: the state package of t = {:.3f} s delayed by {} cycles", cell.time(), o.delay_cycles));
+    if (step.state == hw::UrProgramState::kWatchdogStop) cell->StopArm();
+    cell->Tick(step.motion, step.q, gripper_changed, request);
+    if (ur.counters().rtde_inputs_received != inputs_at_publish) {
+      client_angle = cell->Summary().final_angle;
+      client_time = cell->time();
+    }
+    if (!delayed && Due(o.delay_at, cell->time())) {
+      Note(fmt::format("fault: the state package of t = {:.3f} s delayed by {} cycles", cell->time(), o.delay_cycles));
       std::this_thread::sleep_for(std::chrono::duration<double>(o.delay_cycles * period));
       delayed = true;
     }
@@ -212,7 +231,7 @@ void RunServe(const ServeOptions& o) {
   urcap.Stop();
   modbus.Stop();
   fingertips.Stop();
-  const SimCellSummary s = cell.Summary();
+  const SimCellSummary s = cell->Summary();
   Note(fmt::format("ended at t = {:.3f} s: arm {}, gripper {} (gPO {}), {} motion commands executed, {} watchdog stops{}",
                    s.duration, s.arm_stopped ? "stopped" : "not stopped", s.gripper_closed ? "closed" : "not closed",
                    s.gripper_position, counters.motion_commands_executed, counters.watchdog_stops,

@@ -83,7 +83,7 @@ bool SimCell::Tick(hw::UrMotion motion, const std::array<double, 6>& q, bool gri
 
 hw::UrArmState SimCell::ArmState(std::int32_t program_state) const {
   hw::UrArmState s;
-  s.timestamp = obs_.time;
+  s.timestamp = clock();
   s.actual_q = obs_.joint_positions;
   s.actual_qd = obs_.joint_velocities;
   s.target_q = target_;

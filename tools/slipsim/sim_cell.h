@@ -44,13 +44,17 @@ class SimCell {
   /// The arm stops where it is and stays stopped (a stopj, or the control program's watchdog).
   void StopArm();
 
-  /// The state package of the current tick (timestamp = simulated time [s]; program_state as given).
+  /// The state package of the current tick (timestamp = clock() [s]; program_state as given).
   hw::UrArmState ArmState(std::int32_t program_state) const;
   const RobotiqGripperStatus& gripper_status() const { return obs_.gripper; }
   const TactileFrame& tactile_frame() const { return obs_.tactile; }
   /// A new tactile frame came with the current tick.
   bool tactile_fresh() const { return obs_.tactile_fresh; }
-  double time() const { return obs_.time; }  ///< [s]
+  double time() const { return obs_.time; }  ///< [s] since Connect
+  /// [s] the clock the state packages carry: time() + the offset (a cell that takes over from another
+  /// continues its clock)
+  double clock() const { return clock_offset_ + obs_.time; }
+  void SetClockOffset(double offset) { clock_offset_ = offset; }
   bool ended() const { return ended_; }
   const SimRobot& robot() const { return robot_; }
   SimCellSummary Summary() const;
@@ -64,6 +68,7 @@ class SimCell {
   hw::RobotiqGripperRequest request_;
   bool have_request_ = false;
   double angle0_ = 0.0;              // [rad] truth at tick 0
+  double clock_offset_ = 0.0;        // [s]
   SimCellSummary summary_;
   bool ended_ = false;
 };

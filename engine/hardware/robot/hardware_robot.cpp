@@ -249,8 +249,8 @@ IoStatus HardwareRobot::Read(Observation& obs) noexcept {
     // the next state package, the gripper's registers, the latest tactile frame
     const double wait = config_.stale_arm_cycles * period_;
     if (!arm_->WaitState(state_, wait))
-      return Fail("arm: no RTDE state within %d cycles (%.0f ms) at t = %.3f s: %s", config_.stale_arm_cycles,
-                  wait * 1e3, state_.timestamp - t0_, arm_->failure_reason());
+      return Fail("arm after t = %.3f s (waiting at most %d cycles, %.0f ms, for the next state): %s",
+                  state_.timestamp - t0_, config_.stale_arm_cycles, wait * 1e3, arm_->failure_reason());
     if (!gripper_->ReadStatus(gripper_status_))
       return Fail("gripper at t = %.3f s: %s", state_.timestamp - t0_, gripper_->failure_reason());
     bool fresh = false;

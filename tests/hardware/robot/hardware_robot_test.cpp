@@ -127,7 +127,7 @@ TEST(HardwareRobotTest, NoArmStateInTwoCyclesStopsTheArmAndClosesTheGripper) {
   IoStatus status;
   RunUntilNotOk(*rig.robot, status, obs);
   EXPECT_EQ(status, IoStatus::kFailed);
-  EXPECT_NE(std::strstr(rig.robot->failure_reason(), "no RTDE state within 2 cycles"), nullptr)
+  EXPECT_NE(std::strstr(rig.robot->failure_reason(), "at most 2 cycles, 20 ms, for the next state): fake arm: timed out"), nullptr)
       << rig.robot->failure_reason();
   EXPECT_NEAR(rig.arm->last_timeout(), 0.02, 1e-12);
   EXPECT_EQ(rig.arm->stops(), 1u);

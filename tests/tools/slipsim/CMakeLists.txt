@@ -19,3 +19,19 @@ set_tests_properties(slipsim_own_object PROPERTIES LABELS scene)
 slip_add_test(slip_sim_cell_tests sim
   SOURCES sim_cell_test.cpp ${SLIPSIM_SRC}/sim_cell.cpp
   LIBS slip_scenario slip_sim slip_core nlohmann_json::nlohmann_json)
+
+# The hardware bridge end to end on loopback: `slipsim bridge --allow-motion` against `slipsim serve
+# --lock-step` (timed_stopper and dpm_stopper, compared with `slipsim run`), the faults, a dry run.
+add_executable(slip_write_test_dpm_model write_test_dpm_model.cpp)
+target_link_libraries(slip_write_test_dpm_model PRIVATE slip_dpm slip_controllers slip_options)
+foreach(controller timed_stopper dpm_stopper)
+  add_test(NAME slipsim_bridge_e2e_${controller}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_e2e_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR}
+      $<TARGET_FILE:slip_write_test_dpm_model> ${controller})
+  set_tests_properties(slipsim_bridge_e2e_${controller} PROPERTIES LABELS scene TIMEOUT 300)
+endforeach()
+foreach(fault drop_rtde delay gripper_gone tactile_stall protective_stop dry_run)
+  add_test(NAME slipsim_bridge_fault_${fault}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_fault_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR} ${fault})
+  set_tests_properties(slipsim_bridge_fault_${fault} PROPERTIES LABELS scene TIMEOUT 300)
+endforeach()

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The hardware bridge end to end on loopback: `slipsim bridge --allow-motion` against `slipsim serve
+# --lock-step` (same scene and seed) ends within 3 deg of `slipsim run` of the scene, and its CSV
+# equals the direct run's: same ticks, phases, gripper positions and estimates, the tool rotation
+# within 0.5 deg (the servoj stream at the tick rate instead of the simulator's UR cycle).
+# Usage: bridge_e2e_test.sh SLIPSIM SOURCE_DIR MODEL_WRITER CONTROLLER (timed_stopper | dpm_stopper)
+set -u
+SLIPSIM=$1 SRC=$2 MODEL_WRITER=$3 CONTROLLER=$4
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+source "$(dirname "$0")/bridge_test_lib.sh"
+
+# Training A: its slip at the calibrated opening does not hinge on a millisecond of the slope's start
+scene=$SRC/scenes/stop/stop_train_a.yaml
+common=(--set experiment.duration_s=3)
+case $CONTROLLER in
+  timed_stopper) params=(--controller timed_stopper --param close_after_s=0.9) ;;
+  dpm_stopper)
+    # the shipped model where the tree has one (tools/run reproduce), else a DPM of fixed output
+    # (v[k] = 0.5 + 0.05 k rad: the stop falls on the first tick of the slip at a 30 deg target)
+    if [ -f "$SRC/out/reproduce/model.weights.json" ]; then
+      params=(--param "model=$SRC/out/reproduce/model.pt")
+    else
+      "$MODEL_WRITER" "$TMP/fixed.weights.json" || exit 1
+      params=(--param "model=$TMP/fixed.weights.json" --param target_deg=30)
+    fi ;;
+  *) echo "unknown controller $CONTROLLER"; exit 2 ;;
+esac
+
+"$SLIPSIM" run "$scene" "${common[@]}" "${params[@]}" --json --csv "$TMP/direct.csv" > "$TMP/direct.json" 2> "$TMP/direct.err"
+check "direct run exit 0" test $? -eq 0
+
+start_serve e2e "$scene" --lock-step --seed 1 "${common[@]}" || exit 1
+run_bridge e2e "$scene" "${common[@]}" "${params[@]}" --allow-motion --csv "$TMP/bridge.csv" --stale-arm-cycles 10 --quiet
+stop_serve
+check "bridge exit 0 (got $BRIDGE_RC: $(tail -1 "$TMP/e2e.bridge.err"))" test "$BRIDGE_RC" -eq 0
+check "bridge ends with one line: finished" grep -q "^bridge: finished at t = 3.000 s" "$TMP/e2e.bridge.err"
+
+direct=$(json "$TMP/direct.json" 'd["final_angle_deg"]')
+served=$(json "$TMP/e2e.truth.json" 'd["client_final_angle_deg"]')
+echo "final angle: direct $direct deg, through the bridge $served deg"
+check "final angle within 3 deg of the direct run" python3 -c "import sys; sys.exit(abs($direct - $served) > 3)"
+check "serve executed the program's motion" test "$(json "$TMP/e2e.truth.json" 'd["motion_commands_executed"]')" -gt 0
+
+python3 - "$TMP/direct.csv" "$TMP/bridge.csv" <<'PY'
+import csv, sys
+direct = list(csv.DictReader(open(sys.argv[1])))
+bridge = list(csv.DictReader(open(sys.argv[2])))
+bad = []
+if len(direct) != len(bridge): bad.append(f"{len(direct)} direct rows, {len(bridge)} bridge rows")
+worst = 0.0
+for d, b in zip(direct, bridge):
+    for key in ("t_s", "phase", "gripper_position", "estimate_deg", "prediction_last_deg"):
+        if d[key] != b[key]: bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
+    worst = max(worst, abs(float(d["tool_rotation_deg"]) - float(b["tool_rotation_deg"])))
+if worst > 0.5: bad.append(f"tool rotation differs by {worst:.3f} deg")
+print(f"csv: {len(bridge)} rows, tool rotation within {worst:.3f} deg" + ("" if not bad else "; " + "; ".join(bad[:5])))
+sys.exit(1 if bad else 0)
+PY
+check "bridge CSV equals the direct run's" test $? -eq 0
+
+[ "$fails" -eq 0 ] || { echo "--- serve"; cat "$TMP/e2e.serve.err"; echo "--- bridge"; tail -5 "$TMP/e2e.bridge.err"; }
+exit $fails
