@@ -22,5 +22,5 @@ target_sources(slipsim PRIVATE bench_command.cpp)
 target_sources(slipsim PRIVATE object_options.cpp object_template_command.cpp progress_line.cpp)
 # the hardware bridge: `serve` (the simulator behind the robot's protocols) and `bridge` (a controller
 # on the real robot); engine/hardware links no simulator, the sim glue (SimCell) lives here
-target_sources(slipsim PRIVATE serve_command.cpp sim_cell.cpp bridge_command.cpp bridge_recorder.cpp)
+target_sources(slipsim PRIVATE serve_command.cpp sim_cell.cpp bridge_command.cpp bridge_recorder.cpp label_stream.cpp)
 target_link_libraries(slipsim PRIVATE slip_hardware)

@@ -86,19 +86,15 @@ BridgeSetup BridgeSetupFromOptions(const BridgeOptions& o) {
   return setup;
 }
 
-int RunBridge(const BridgeOptions& o) {
-  const BridgeSetup setup = BridgeSetupFromOptions(o);
-  std::unique_ptr<Controller> controller = BuiltinControllers().Create(setup.controller, setup.params);
-  if (controller->Info().reads_oracle)
-    throw ConfigError("controller '" + setup.controller + "' reads the simulator's ground truth: not on the real robot");
-  // the links
+std::unique_ptr<hw::HardwareRobot> MakeHardwareRobot(const BridgeOptions& o, const hw::HardwareRobotConfig& config) {
+  if (o.tactile.empty()) throw ConfigError("--tactile DEVICE: the fingertips' serial device is needed");
   hw::UrArmLinkConfig arm;
   arm.host = o.robot_ip;
   arm.rtde_port = Port(o.rtde_port, "rtde-port");
   arm.script_port = Port(o.secondary_port, "secondary-port");
   arm.dashboard_port = Port(o.dashboard_port, "dashboard-port");
-  arm.allow_motion = o.allow_motion;
-  arm.frequency_hz = setup.robot.description.tick_rate_hz;
+  arm.allow_motion = config.allow_motion;
+  arm.frequency_hz = config.description.tick_rate_hz;
   arm.log = [](const char* line) { Line(line); };
   std::unique_ptr<hw::GripperLink> gripper;
   if (o.gripper == "urcap") {
@@ -115,8 +111,39 @@ int RunBridge(const BridgeOptions& o) {
   }
   hw::FingertipLinkConfig tactile;
   tactile.device = o.tactile;
-  hw::HardwareRobot robot(std::make_unique<hw::UrArmLink>(arm), std::move(gripper),
-                          std::make_unique<hw::FingertipLink>(tactile), setup.robot);
+  return std::make_unique<hw::HardwareRobot>(std::make_unique<hw::UrArmLink>(arm), std::move(gripper),
+                                             std::make_unique<hw::FingertipLink>(tactile), config);
+}
+
+void AddHardwareLinkOptions(CLI::App* cmd, BridgeOptions& o) {
+  cmd->add_option("--robot-ip", o.robot_ip, "The UR controller's address");
+  cmd->add_option("--rtde-port", o.rtde_port, "RTDE port");
+  cmd->add_option("--secondary-port", o.secondary_port, "Secondary URScript port (the control program goes here)");
+  cmd->add_option("--dashboard-port", o.dashboard_port, "Dashboard port");
+  cmd->add_option("--urcap-port", o.urcap_port, "Robotiq URCap gripper socket (with --gripper urcap)");
+  cmd->add_option("--gripper", o.gripper, "urcap (through the controller) or modbus:DEVICE (USB RS-485)");
+  cmd->add_option("--tactile", o.tactile, "The fingertips' serial device");
+  cmd->add_flag("--allow-motion", o.allow_motion, "Send motion: upload the control program, servo, grip");
+  cmd->add_option("--workspace-m", o.workspace_m, "Half side of the workspace box around the start TCP position [m]")
+      ->check(CLI::Range(0.01, 2.0));
+  cmd->add_option("--max-tool-rotation-deg", o.max_tool_rotation_deg,
+                  "Largest tool rotation about the grasp axis from the start [deg]")
+      ->check(CLI::Range(1.0, 360.0));
+  cmd->add_option("--tactile-grace-ms", o.tactile_grace_ms,
+                  "Wait this long after each arm state for a tactile frame (0 on the robot; a lock-stepped serve: 5)")
+      ->check(CLI::Range(0.0, 20.0));
+  cmd->add_option("--stale-arm-cycles", o.stale_arm_cycles,
+                  "RTDE cycles without a state before the stop (2; more only for a slow simulator on a busy machine)")
+      ->check(CLI::Range(1, 100));
+}
+
+int RunBridge(const BridgeOptions& o) {
+  const BridgeSetup setup = BridgeSetupFromOptions(o);
+  std::unique_ptr<Controller> controller = BuiltinControllers().Create(setup.controller, setup.params);
+  if (controller->Info().reads_oracle)
+    throw ConfigError("controller '" + setup.controller + "' reads the simulator's ground truth: not on the real robot");
+  std::unique_ptr<hw::HardwareRobot> owned = MakeHardwareRobot(o, setup.robot);
+  hw::HardwareRobot& robot = *owned;
   Line(fmt::format("{}: controller {} at {:.0f} Hz on {} ({})", setup.name, setup.controller,
                    setup.robot.description.tick_rate_hz, o.robot_ip,
                    o.allow_motion ? "MOTION ALLOWED" : "dry run: no motion is sent"));
@@ -164,33 +191,17 @@ void AddBridgeCommand(CLI::App& app) {
       "bridge", "Run a controller on the real robot (UR5 + 2F-85 + fingertips); a dry run unless --allow-motion");
   cmd->add_option("scene", o->scene, "Experiment scene whose controller, parameters, events and duration to run");
   cmd->add_option("--set", o->set, "Override a scene key: dotted.key=value");
-  cmd->add_option("--robot-ip", o->robot_ip, "The UR controller's address")->required();
-  cmd->add_option("--rtde-port", o->rtde_port, "RTDE port");
-  cmd->add_option("--secondary-port", o->secondary_port, "Secondary URScript port (the control program goes here)");
-  cmd->add_option("--dashboard-port", o->dashboard_port, "Dashboard port");
-  cmd->add_option("--urcap-port", o->urcap_port, "Robotiq URCap gripper socket (with --gripper urcap)");
-  cmd->add_option("--gripper", o->gripper, "urcap (through the controller) or modbus:DEVICE (USB RS-485)");
-  cmd->add_option("--tactile", o->tactile, "The fingertips' serial device")->required();
+  AddHardwareLinkOptions(cmd, *o);
+  cmd->get_option("--robot-ip")->required();
+  cmd->get_option("--tactile")->required();
   cmd->add_option("--controller", o->controller, "Run this controller (instead of the scene's)");
   cmd->add_option("--param", o->params, "A controller parameter key=value (repeatable)");
   cmd->add_option("--model", o->model, "DPM model file (the controller's 'model' parameter)");
   cmd->add_option("--csv", o->csv, "Write the per-tick record (the columns of run --csv, then the commands)");
-  cmd->add_flag("--allow-motion", o->allow_motion, "Send motion: upload the control program, servo, grip");
   cmd->add_option("--duration-s", o->duration, "Episode length [s] (default: the scene's)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--frequency-hz", o->frequency_hz, "RTDE output frequency = the tick rate [Hz] (default: the scene's "
                                                      "control rate)")
       ->check(CLI::Range(1.0, 500.0));
-  cmd->add_option("--workspace-m", o->workspace_m, "Half side of the workspace box around the start TCP position [m]")
-      ->check(CLI::Range(0.01, 2.0));
-  cmd->add_option("--max-tool-rotation-deg", o->max_tool_rotation_deg,
-                  "Largest tool rotation about the grasp axis from the start [deg]")
-      ->check(CLI::Range(1.0, 360.0));
-  cmd->add_option("--tactile-grace-ms", o->tactile_grace_ms,
-                  "Wait this long after each arm state for a tactile frame (0 on the robot; a lock-stepped serve: 5)")
-      ->check(CLI::Range(0.0, 20.0));
-  cmd->add_option("--stale-arm-cycles", o->stale_arm_cycles,
-                  "RTDE cycles without a state before the stop (2; more only for a slow simulator on a busy machine)")
-      ->check(CLI::Range(1, 100));
   cmd->add_flag("--quiet", o->quiet, "No line per command change");
   AddObjectDefaultsOptions(cmd);
   cmd->callback([o] {

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,11 @@ struct BridgeSetup {
 
 /// Throws ConfigError on bad options or a bad scene.
 BridgeSetup BridgeSetupFromOptions(const BridgeOptions& options);
+/// The robot behind the options' links (the arm at --robot-ip, the gripper, the fingertips), not yet
+/// connected. Throws ConfigError on bad options.
+std::unique_ptr<hw::HardwareRobot> MakeHardwareRobot(const BridgeOptions& options, const hw::HardwareRobotConfig& config);
+/// --robot-ip, the ports, --gripper, --tactile, --allow-motion and the client-side limits.
+void AddHardwareLinkOptions(CLI::App* cmd, BridgeOptions& options);
 /// Runs the episode; returns the exit code (0, kBridgeExitStopped, kBridgeExitConnect).
 int RunBridge(const BridgeOptions& options);
 void AddBridgeCommand(CLI::App& app);

@@ -10,9 +10,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "controllers/common/free_slip_controller.h"
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_collect.h"
 #include "engine/dpm/dpm_dataset_file.h"
+#include "engine/sim/slip_rig.h"
+#include "tools/slipsim/bridge_command.h"
+#include "tools/slipsim/label_stream.h"
 #include "tools/slipsim/object_options.h"
 #include "tools/slipsim/progress_line.h"
 
@@ -33,6 +37,8 @@ struct CollectOptions {
   double tilt_deg = defaults.tilt_range * 180.0 / M_PI;
   double friction_pct = defaults.friction_range * 100.0;
   double spread = defaults.baseline_spread;
+  BridgeOptions robot;       // --robot-ip set: on the real robot through the bridge
+  std::string labels;        // its label stream: a CSV per demo ("%d" = the demo's index)
 };
 
 std::vector<std::string> SplitList(const std::string& s) {
@@ -41,6 +47,43 @@ std::vector<std::string> SplitList(const std::string& s) {
   for (std::string item; std::getline(ss, item, ',');)
     if (!item.empty()) out.push_back(item);
   return out;
+}
+
+// the set-ups on the real robot: the bridge's robot, the free slip at the given opening, the
+// recorded label stream of each demo
+DpmDemoFactory RobotDemoFactory(const CollectOptions& o, const DpmCollectConfig& c) {
+  if (!o.robot.allow_motion)
+    throw ConfigError("collect on the robot (--robot-ip) grasps and turns the wrist: add --allow-motion");
+  if (o.labels.empty()) throw ConfigError("collect on the robot needs --labels FILE.csv (t_s,angle_deg; %d = demo index)");
+  if (c.objects.size() != 1 || c.openings.count(c.objects[0]) == 0)
+    throw ConfigError("collect on the robot: name the one object held (--objects NAME) and its opening (--open NAME=UNITS)");
+  const std::string object = c.objects[0];
+  const int opening = c.openings.at(object);
+  SlipRigConfig rig;
+  rig.object_urdf = ResolveObjectUrdf(object);
+  hw::HardwareRobotConfig robot;
+  robot.description = DescribeSlipRig(rig);  // the arm's and gripper's URDFs, as the simulator's
+  robot.description.tick_rate_hz = 100.0;
+  robot.allow_motion = true;
+  robot.duration = 10.0 + c.max_seconds;     // the grasp procedure, then the recording's own end
+  robot.baseline_frames = c.baseline_frames;
+  robot.tactile_grace = o.robot.tactile_grace_ms * 1e-3;
+  robot.stale_arm_cycles = o.robot.stale_arm_cycles;
+  robot.limits.workspace_half_extent = o.robot.workspace_m;
+  robot.limits.max_tool_rotation = o.robot.max_tool_rotation_deg * M_PI / 180.0;
+  for (int i = 0; i < c.demos; ++i) CsvLabelStream check(LabelFileForDemo(o.labels, i));  // bad files: now
+  return [o, c, robot, object, opening](int index) {
+    DpmDemoSetup setup;
+    setup.robot = MakeHardwareRobot(o.robot, robot);
+    FreeSlipConfig free;
+    free.grasp.open_units = opening;
+    free.grasp.slope = c.slope;
+    setup.controller = std::make_unique<FreeSlipController>(free);
+    setup.labels = std::make_unique<CsvLabelStream>(LabelFileForDemo(o.labels, index));
+    setup.info.object = object;
+    setup.info.opening_units = opening;
+    return setup;
+  };
 }
 
 void RunCollect(const CollectOptions& o) {
@@ -67,11 +110,25 @@ void RunCollect(const CollectOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   ProgressLine bar(!o.quiet);
   std::string phase;
-  const DpmCollectResult r = CollectDemonstrations(c, [&](const std::string& p, int done, int total) {
+  const auto report = [&](const std::string& p, int done, int total) {
     if (p != phase && !phase.empty()) bar.Finish();
     phase = p;
     bar.Update(p, done, total);
-  });
+  };
+  DpmCollectResult r;
+  if (o.robot.robot_ip.empty()) {
+    r = CollectDemonstrations(c, report);
+  } else {
+    c.jobs = 1;  // one robot: one demonstration at a time, in this thread
+    try {
+      r = CollectDemonstrations(c, RobotDemoFactory(o, c), report);
+    } catch (const hw::HardwareError& e) {
+      bar.Finish();
+      fmt::print(stderr, "collect: could not connect: {}\n", e.what());
+      throw CLI::RuntimeError(kBridgeExitConnect);
+    }
+    r.openings = c.openings;
+  }
   bar.Finish();
   DpmDataset ds;
   ds.collect_seed = c.seed;
@@ -120,6 +177,10 @@ void AddCollectCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print a JSON summary");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   AddObjectDefaultsOptions(cmd);
+  // on the real robot, through the bridge (README "Running on the real robot")
+  AddHardwareLinkOptions(cmd, o->robot);
+  cmd->add_option("--labels", o->labels,
+                  "With --robot-ip: the recorded angle stream per demo, a CSV of t_s,angle_deg (%d = the demo's index)");
   cmd->callback([o] { RunCollect(*o); });
 }
 

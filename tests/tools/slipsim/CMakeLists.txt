@@ -35,3 +35,5 @@ foreach(fault drop_rtde delay gripper_gone tactile_stall protective_stop dry_run
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_fault_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR} ${fault})
   set_tests_properties(slipsim_bridge_fault_${fault} PROPERTIES LABELS scene TIMEOUT 300)
 endforeach()
+add_test(NAME slipsim_bridge_collect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_collect_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
+set_tests_properties(slipsim_bridge_collect PROPERTIES LABELS scene TIMEOUT 300)
