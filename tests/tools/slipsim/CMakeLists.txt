@@ -30,7 +30,7 @@ foreach(controller timed_stopper dpm_stopper)
       $<TARGET_FILE:slip_write_test_dpm_model> ${controller})
   set_tests_properties(slipsim_bridge_e2e_${controller} PROPERTIES LABELS scene TIMEOUT 300)
 endforeach()
-foreach(fault drop_rtde delay gripper_gone tactile_stall protective_stop dry_run)
+foreach(fault drop_rtde delay gripper_gone tactile_stall protective_stop dry_run bad_input)
   add_test(NAME slipsim_bridge_fault_${fault}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_fault_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR} ${fault})
   set_tests_properties(slipsim_bridge_fault_${fault} PROPERTIES LABELS scene TIMEOUT 300)

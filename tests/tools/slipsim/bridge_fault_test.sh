@@ -5,8 +5,9 @@
 # detection window); serve then reports the simulated arm stopped and the gripper closed (where the
 # gripper's own link is gone, the arm stopped: the gripper keeps its last request).
 # A dry run: the bridge against serve in real time sends nothing (counted on the server side).
+# Bad input is one line and exit 2; a robot that is not there, one line and exit 4.
 # Usage: bridge_fault_test.sh SLIPSIM SOURCE_DIR CASE (drop_rtde | delay | gripper_gone | tactile_stall |
-#        protective_stop | dry_run)
+#        protective_stop | dry_run | bad_input)
 set -u
 SLIPSIM=$1 SRC=$2 CASE=$3
 TMP=$(mktemp -d)
@@ -26,6 +27,24 @@ if [ "$CASE" = dry_run ]; then
   for key in programs_accepted motion_commands_executed rtde_inputs_received gripper_requests motion_requests; do
     check "serve counted no $key" test "$(json "$TMP/dry.truth.json" "d['$key']")" -eq 0
   done
+  exit $fails
+fi
+
+if [ "$CASE" = bad_input ]; then
+  "$SLIPSIM" bridge "$scene" --robot-ip 127.0.0.1 --tactile /dev/null --gripper serial --controller timed_stopper \
+    > /dev/null 2> "$TMP/b.err"
+  rc=$?
+  check "a bad --gripper: exit 2 (got $rc)" test $rc -eq 2
+  check "a bad --gripper: one line naming it" bash -c "test \$(wc -l < '$TMP/b.err') -eq 1 && grep -q 'gripper serial' '$TMP/b.err'"
+  "$SLIPSIM" bridge "$scene" --robot-ip 127.0.0.1 --tactile /dev/null > /dev/null 2> "$TMP/m.err"
+  rc=$?
+  check "a scene's model that is missing: exit 2 (got $rc)" test $rc -eq 2
+  # nothing listens on port 1 of this machine
+  "$SLIPSIM" bridge "$scene" --robot-ip 127.0.0.1 --dashboard-port 1 --rtde-port 1 --tactile /dev/null \
+    --controller timed_stopper > /dev/null 2> "$TMP/c.err"
+  rc=$?
+  check "no robot: exit 4 (got $rc)" test $rc -eq 4
+  check "no robot: the last line says it could not connect" grep -q "^bridge: could not connect: " "$TMP/c.err"
   exit $fails
 fi
 
