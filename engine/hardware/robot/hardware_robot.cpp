@@ -1,5 +1,6 @@
 #include "engine/hardware/robot/hardware_robot.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
@@ -92,6 +93,10 @@ HardwareRobot::HardwareRobot(std::unique_ptr<ArmLink> arm, std::unique_ptr<Gripp
                         " frames: needs at least one");
   if (!(config_.stale_arm_cycles >= 1) || !(config_.stale_tactile_ticks >= 1))
     throw HardwareError("HardwareRobot: the stale limits must be at least one cycle");
+  // a frame rate below the tick rate: the limit counts frame periods
+  const RobotDescription& d = config_.description;
+  const double ticks_per_frame = d.tactile_rate_hz > 0.0 ? d.tick_rate_hz / d.tactile_rate_hz : 1.0;
+  stale_tactile_limit_ = config_.stale_tactile_ticks * std::max(1, static_cast<int>(std::ceil(ticks_per_frame - 1e-9)));
 }
 
 HardwareRobot::~HardwareRobot() { Disconnect(); }
@@ -271,7 +276,7 @@ IoStatus HardwareRobot::Read(Observation& obs) noexcept {
   if (state_.program_state == static_cast<std::int32_t>(UrProgramState::kRunning)) program_seen_running_ = true;
   if (program_seen_running_ && state_.program_state == static_cast<std::int32_t>(UrProgramState::kNotRunning))
     return Fail("the control program stopped at t = %.3f s", obs.time);
-  if (stale_tactile_ >= config_.stale_tactile_ticks)
+  if (stale_tactile_ >= stale_tactile_limit_)
     return Fail("tactile: no fresh frame in %d ticks at t = %.3f s", stale_tactile_, obs.time);
   if (obs.time + 1e-9 >= config_.duration) ended_ = IoStatus::kFinished;
   return ended_;

@@ -42,6 +42,7 @@ struct HardwareRobotConfig {
   int stale_arm_cycles = 2;          ///< RTDE cycles without a state before the arm is stopped (more only
                                      ///< where the state comes from a slow simulator on a shared machine)
   int stale_tactile_ticks = 3;       ///< ticks in a row without a fresh tactile frame before the stop
+                                     ///< (frame periods, where the frame rate is below the tick rate)
   /// [s] after the arm state, how long Read polls the tactile link when no fresh frame is there yet
   /// (0: not at all; a lock-stepped simulator sends the tick's frame just before its state)
   double tactile_grace = 0.0;
@@ -116,6 +117,7 @@ class HardwareRobot final : public RobotInterface {
   TactileFrame frame_;
   bool fresh_ = false;
   int stale_tactile_ = 0;
+  int stale_tactile_limit_ = 3;         // stale_tactile_ticks in ticks
   bool program_seen_running_ = false;
   RobotiqGripperRequest last_request_;
   bool have_request_ = false;

@@ -153,6 +153,19 @@ TEST(HardwareRobotTest, NoTactileFrameInThreeTicksStops) {
   EXPECT_EQ(rig.gripper->last_request().r_pr, 255);
 }
 
+TEST(HardwareRobotTest, AFrameRateBelowTheTickRateCountsFramePeriods) {
+  HardwareRobotConfig config = TestConfig();
+  config.description.tactile_rate_hz = 50.0;  // a frame every second tick: 3 frame periods = 6 ticks
+  Rig rig = MakeRig({}, -1, 20, config);
+  rig.robot->Connect();
+  Observation obs;
+  IoStatus status;
+  const int reads = RunUntilNotOk(*rig.robot, status, obs);
+  EXPECT_EQ(status, IoStatus::kFailed);
+  EXPECT_NE(std::strstr(rig.robot->failure_reason(), "no fresh frame in 6 ticks"), nullptr) << rig.robot->failure_reason();
+  EXPECT_EQ(reads, 1 + 15 + 6);
+}
+
 TEST(HardwareRobotTest, AProtectiveStopFailsWithTheSafetyModesName) {
   FakeArmScript stop;
   stop.safety_mode_at_state = 12;
