@@ -16,6 +16,7 @@
 #include "engine/hardware/fingertips/fingertip_stream_server.h"
 #include "engine/hardware/robotiq/gripper_register_bank.h"
 #include "engine/hardware/robotiq/robotiq_modbus_server.h"
+#include "engine/hardware/robotiq/robotiq_register_codec.h"
 #include "engine/hardware/robotiq/robotiq_urcap_server.h"
 #include "engine/hardware/ur/ur_sim_server.h"
 #include "engine/scenario/experiment_scene.h"
@@ -80,7 +81,16 @@ void RunServe(const ServeOptions& o) {
     fresh = std::make_unique<SimCell>(robot);
     fresh->Connect();
   }
+  // the simulated 2F-85 is activated from the start: its request registers say so (rACT 1, no go-to),
+  // as its status does, so a client that finds it active (the URCap link) need not activate it
   hw::GripperRegisterBank bank;
+  {
+    hw::RobotiqGripperRequest activated;
+    activated.r_gto = 0;
+    std::uint8_t bytes[hw::kGripperBlockBytes] = {};
+    hw::PackRobotiqRequest(activated, bytes);
+    bank.WriteRequestBytes(0, bytes, sizeof(bytes));
+  }
   bank.SetStatus(cell->gripper_status());
 
   hw::UrSimServerConfig ur_config;

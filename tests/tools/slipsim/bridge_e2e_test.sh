@@ -4,8 +4,9 @@
 # equals the direct run's: same ticks, phases, gripper positions and estimates, the tool rotation
 # within 0.5 deg (the servoj stream at the tick rate instead of the simulator's UR cycle).
 # Usage: bridge_e2e_test.sh SLIPSIM SOURCE_DIR MODEL_WRITER CONTROLLER (timed_stopper | dpm_stopper)
+#        [GRIPPER: modbus (default) | urcap]
 set -u
-SLIPSIM=$1 SRC=$2 MODEL_WRITER=$3 CONTROLLER=$4
+SLIPSIM=$1 SRC=$2 MODEL_WRITER=$3 CONTROLLER=$4 GRIPPER=${5:-modbus}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 source "$(dirname "$0")/bridge_test_lib.sh"

@@ -27,11 +27,12 @@ start_serve() {
   URCAP=$(value urcap_port); MODBUS=$(value modbus_device); TACTILE=$(value tactile_device)
 }
 
-# run_bridge TAG SCENE [bridge options]: sets BRIDGE_RC; stderr in $TMP/TAG.bridge.err
+# run_bridge TAG SCENE [bridge options]: sets BRIDGE_RC; stderr in $TMP/TAG.bridge.err. The gripper
+# over Modbus RTU on serve's pty, or over its URCap socket when GRIPPER=urcap
 run_bridge() {
   local tag=$1 scene=$2; shift 2
   timeout 120 "$SLIPSIM" bridge "$scene" --robot-ip 127.0.0.1 --rtde-port "$RTDE" --secondary-port "$SECONDARY" \
-    --dashboard-port "$DASHBOARD" --urcap-port "$URCAP" --gripper "modbus:$MODBUS" --tactile "$TACTILE" \
+    --dashboard-port "$DASHBOARD" --urcap-port "$URCAP" --gripper "$([ "${GRIPPER:-modbus}" = urcap ] && echo urcap || echo "modbus:$MODBUS")" --tactile "$TACTILE" \
     --tactile-grace-ms 5 "$@" > "$TMP/$tag.bridge.out" 2> "$TMP/$tag.bridge.err"
   BRIDGE_RC=$?
 }
