@@ -130,8 +130,8 @@ void AddHardwareLinkOptions(CLI::App* cmd, BridgeOptions& o) {
                   "Largest tool rotation about the grasp axis from the start [deg]")
       ->check(CLI::Range(1.0, 360.0));
   cmd->add_option("--tactile-grace-ms", o.tactile_grace_ms,
-                  "Wait this long after each arm state for a tactile frame (0 on the robot; a lock-stepped serve: 5)")
-      ->check(CLI::Range(0.0, 20.0));
+                  "Wait this long after each arm state for a tactile frame (0 on the robot; against a lock-stepped serve, which sends each tick's frame before its state, up to 200)")
+      ->check(CLI::Range(0.0, 200.0));
   cmd->add_option("--stale-arm-cycles", o.stale_arm_cycles,
                   "RTDE cycles without a state before the stop (2; more only for a slow simulator on a busy machine)")
       ->check(CLI::Range(1, 100));

@@ -20,7 +20,7 @@ printf 't_s,angle_deg\n0.0,1\n0.01,oops\n' > "$TMP/bad.csv"
 start_serve c "$scene" --lock-step --seed 1 || exit 1
 timeout 120 "$SLIPSIM" collect --out "$TMP/real.h5" --demos 1 --objects train_a --open train_a=5 --json --quiet \
   --robot-ip 127.0.0.1 --rtde-port "$RTDE" --secondary-port "$SECONDARY" --dashboard-port "$DASHBOARD" \
-  --gripper "modbus:$MODBUS" --tactile "$TACTILE" --tactile-grace-ms 5 --stale-arm-cycles 10 --allow-motion \
+  --gripper "modbus:$MODBUS" --tactile "$TACTILE" --tactile-grace-ms 100 --stale-arm-cycles 10 --allow-motion \
   --labels "$TMP/labels_%d.csv" > "$TMP/collect.json" 2> "$TMP/collect.err"
 rc=$?
 stop_serve

@@ -33,7 +33,7 @@ run_bridge() {
   local tag=$1 scene=$2; shift 2
   timeout 120 "$SLIPSIM" bridge "$scene" --robot-ip 127.0.0.1 --rtde-port "$RTDE" --secondary-port "$SECONDARY" \
     --dashboard-port "$DASHBOARD" --urcap-port "$URCAP" --gripper "$([ "${GRIPPER:-modbus}" = urcap ] && echo urcap || echo "modbus:$MODBUS")" --tactile "$TACTILE" \
-    --tactile-grace-ms 5 "$@" > "$TMP/$tag.bridge.out" 2> "$TMP/$tag.bridge.err"
+    --tactile-grace-ms 100 "$@" > "$TMP/$tag.bridge.out" 2> "$TMP/$tag.bridge.err"
   BRIDGE_RC=$?
 }
 
