@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -399,7 +400,8 @@ struct RtdeServer::Impl {
       c.closing = true;
       return;
     }
-    if (!c.stream.WriteAll(c.out.data(), c.out.size(), 0.1)) {
+    // a client whose socket buffer is full does not read: drop it rather than stall the control cycle
+    if (!c.stream.WriteAll(c.out.data(), c.out.size(), 0.02)) {
       Log(Name(c) + ": dropped: it does not read its data (" + c.stream.error() + ")");
       c.closing = true;
       c.stream.Close();
@@ -456,6 +458,23 @@ UrInputRegisters RtdeServer::inputs() const {
 
 std::uint64_t RtdeServer::connections_accepted() const noexcept { return impl_->accepted.load(); }
 std::uint64_t RtdeServer::inputs_received() const noexcept { return impl_->inputs_received.load(); }
+
+void RtdeServer::DropClients() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (auto& c : impl_->connections) {
+    if (!c->closing) impl_->Log(impl_->Name(*c) + ": dropped on purpose (fault injection)");
+    c->closing = true;
+    c->stream.Close();
+  }
+}
+
+void RtdeServer::SendRaw(const std::vector<std::uint8_t>& bytes) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (auto& c : impl_->connections) {
+    if (c->closing || !c->started) continue;
+    if (!c->stream.WriteAll(bytes.data(), bytes.size(), 0.1)) c->closing = true;
+  }
+}
 
 int RtdeServer::connections() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
