@@ -177,7 +177,7 @@ int RunBridge(const BridgeOptions& o) {
                   stats.gripper_writes_sent, stats.gripper_writes_withheld);
   if (episode.failed()) {
     fmt::print(stderr, "bridge: STOPPED at t = {:.3f} s: {} ({}; arm {}, gripper {})\n", episode.time(),
-               episode.failure(), counts, stats.arm_stopped ? "stop sent" : "stop not sent",
+               episode.failure(), counts, stats.arm_stopped ? "stop sent" : "stop sent on a failed link, unconfirmed",
                stats.gripper_closed ? "closed" : "not closed");
     return kBridgeExitStopped;
   }

@@ -45,8 +45,8 @@ struct ServeOptions {
   double duration = -1.0;           // [s] simulated; < 0 = until interrupted or the client left
   std::string truth_json;
   // faults, at simulated time [s]; < 0 = never
-  double drop_rtde_at = -1.0, delay_at = -1.0, gripper_gone_at = -1.0, tactile_stall_at = -1.0,
-         protective_stop_at = -1.0;
+  double drop_rtde_at = -1.0, delay_at = -1.0, malformed_at = -1.0, gripper_gone_at = -1.0,
+         tactile_stall_at = -1.0, protective_stop_at = -1.0;
   int delay_cycles = 3;
 };
 
@@ -125,7 +125,7 @@ void RunServe(const ServeOptions& o) {
   bool client_left = false;        // it stopped: real time from then, for `linger`
   double left_at = 0.0;            // [s] simulated
   double client_angle = 0.0, client_time = 0.0;  // truth at the last tick a client drove
-  bool ur_dropped = false, gripper_gone = false, delayed = false, protective = false;
+  bool ur_dropped = false, malformed = false, gripper_gone = false, delayed = false, protective = false;
   Clock::time_point connected_since{};  // when the first RTDE client came (lock-step waits from then)
   bool connected = false;
   auto deadline = Clock::now();
@@ -134,7 +134,7 @@ void RunServe(const ServeOptions& o) {
     inputs_at_publish = ur.counters().rtde_inputs_received;
     bank.SetStatus(cell->gripper_status());
     if (cell->tactile_fresh() && !Due(o.tactile_stall_at, cell->time())) fingertips.Publish(cell->tactile_frame());
-    if (!ur_dropped) ur.PublishState(cell->ArmState(0));
+    ur.PublishState(cell->ArmState(0));
   };
   bool published_first = false;
   if (!o.lock_step) {
@@ -147,9 +147,15 @@ void RunServe(const ServeOptions& o) {
     if (client_left && t - left_at + 1e-9 >= o.linger) break;
     // faults due now
     if (!ur_dropped && Due(o.drop_rtde_at, t)) {
-      Note(fmt::format("fault: RTDE, primary, secondary and dashboard connections dropped at t = {:.3f} s", t));
-      ur.Stop();
+      Note(fmt::format("fault: every RTDE connection dropped at t = {:.3f} s", t));
+      ur.DropRtdeClients();
       ur_dropped = true;
+    }
+    if (!malformed && Due(o.malformed_at, t)) {
+      // a data package ('U') whose size covers its recipe id and 4 bytes: far short of the recipe
+      Note(fmt::format("fault: a malformed RTDE data package (8 bytes) sent at t = {:.3f} s", t));
+      ur.SendRawToRtdeClients({0x00, 0x08, 0x55, 0x01, 0xDE, 0xAD, 0xBE, 0xEF});
+      malformed = true;
     }
     if (!gripper_gone && Due(o.gripper_gone_at, t)) {
       Note(fmt::format("fault: the gripper's Modbus serial link and URCap socket closed at t = {:.3f} s", t));
@@ -188,7 +194,7 @@ void RunServe(const ServeOptions& o) {
         continue;
       }
     }
-    if (streaming && !ur_dropped) {
+    if (streaming) {
       const bool arrived = ur.WaitForInputs(o.lock_step_timeout);
       if (!arrived || ur.counters().rtde_inputs_received == inputs_at_publish) {
         Note(fmt::format("client inputs stopped at t = {:.3f} s: real time for {:.2f} s more", t, o.linger));
@@ -197,11 +203,6 @@ void RunServe(const ServeOptions& o) {
         left_at = t;
         deadline = Clock::now();
       }
-    } else if (streaming && ur_dropped) {
-      streaming = false;
-      client_left = true;
-      left_at = t;
-      deadline = Clock::now();
     }
     if (!streaming) {
       deadline += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
@@ -289,7 +290,8 @@ void AddServeCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--truth-json", o->truth_json,
                   "Write the ground truth at exit: final angle, requests, arm stopped, gripper closed");
-  cmd->add_option("--fault-drop-rtde-at", o->drop_rtde_at, "Fault: close the UR connections at this simulated time [s]");
+  cmd->add_option("--fault-drop-rtde-at", o->drop_rtde_at, "Fault: close every RTDE connection at this episode time [s]");
+  cmd->add_option("--fault-malformed-at", o->malformed_at, "Fault: send a malformed RTDE package at this time [s]");
   cmd->add_option("--fault-delay-at", o->delay_at, "Fault: hold one state package back by --fault-delay-cycles [s]");
   cmd->add_option("--fault-delay-cycles", o->delay_cycles, "Cycles the delayed package is held back")
       ->check(CLI::Range(1, 1000));

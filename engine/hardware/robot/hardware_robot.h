@@ -55,7 +55,8 @@ struct HardwareRobotStats {
   std::uint64_t ticks = 0;                 ///< Reads that returned a state
   std::uint64_t gripper_writes_sent = 0;
   std::uint64_t gripper_writes_withheld = 0;  ///< dry run: gripper requests not written
-  bool arm_stopped = false;                ///< the stop sent UrMotion::kStop
+  bool arm_stopped = false;                ///< the stop's UrMotion::kStop went out on a working link (on a
+                                           ///< failed one the link still tries, unconfirmed)
   bool gripper_closed = false;             ///< the stop wrote the close request
 };
 

@@ -34,7 +34,7 @@ add_test(NAME slipsim_bridge_e2e_timed_stopper_urcap
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_e2e_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR}
     $<TARGET_FILE:slip_write_test_dpm_model> timed_stopper urcap)
 set_tests_properties(slipsim_bridge_e2e_timed_stopper_urcap PROPERTIES LABELS scene TIMEOUT 300)
-foreach(fault drop_rtde delay gripper_gone tactile_stall protective_stop dry_run bad_input)
+foreach(fault drop_rtde delay malformed gripper_gone tactile_stall protective_stop dry_run bad_input)
   add_test(NAME slipsim_bridge_fault_${fault}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_fault_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR} ${fault})
   set_tests_properties(slipsim_bridge_fault_${fault} PROPERTIES LABELS scene TIMEOUT 300)

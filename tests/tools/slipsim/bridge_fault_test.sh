@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The hardware bridge against a faulty `slipsim serve`: the fault at t = 1.5 s of a lock-stepped
 # timed_stopper episode (Training A: slipping by then, the controller's own close comes at 1.8 s).
-# The bridge stops with exit code 3 and one line naming the fault, at the fault's tick (up to its
+# (UR connections dropped, a state package delayed past the window, a malformed package, the gripper's
+# serial link gone, the tactile stream stalled, a protective stop.) The bridge stops with exit code 3 and one line naming the fault, at the fault's tick (up to its
 # detection window); serve then reports the simulated arm stopped and the gripper closed (where the
 # gripper's own link is gone, the arm stopped: the gripper keeps its last request).
 # A dry run: the bridge against serve in real time sends nothing (counted on the server side).
 # Bad input is one line and exit 2; a robot that is not there, one line and exit 4.
 # Usage: bridge_fault_test.sh SLIPSIM SOURCE_DIR CASE (drop_rtde | delay | gripper_gone | tactile_stall |
-#        protective_stop | dry_run | bad_input)
+#        protective_stop | malformed | dry_run | bad_input)
 set -u
 SLIPSIM=$1 SRC=$2 CASE=$3
 TMP=$(mktemp -d)
@@ -49,7 +50,8 @@ if [ "$CASE" = bad_input ]; then
 fi
 
 case $CASE in
-  drop_rtde) fault=(--fault-drop-rtde-at $fault_at); words="connection closed|connection reset|closed by peer|no data package" ;;
+  drop_rtde) fault=(--fault-drop-rtde-at $fault_at); words="[Cc]onnection (closed|reset)|closed by peer" ;;
+  malformed) fault=(--fault-malformed-at $fault_at); words="rtde" ;;
   delay) fault=(--fault-delay-at $fault_at --fault-delay-cycles 20); words="at most 10 cycles, 100 ms, for the next state\): .*no data package within 0.100 s" ;;
   gripper_gone) fault=(--fault-gripper-gone-at $fault_at); words="gripper" ;;
   tactile_stall) fault=(--fault-tactile-stall-at $fault_at); words="tactile: no fresh frame in 3 ticks" ;;
