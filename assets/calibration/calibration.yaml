@@ -1,6 +1,5 @@
-# The calibration of the bundled objects (format: "Calibration file" in assets/README.md).
-# `tools/run reproduce` writes a fresh one to out/reproduce/calibration.yaml (tools/write_calibration.py)
-# and uses it for its later steps; copy it here to ship new values.
+# The calibration of the bundled objects (format: "Calibration file" in assets/README.md),
+# written by tools/write_calibration.py (tools/run reproduce).
 format: slipsim-calibration-1
 openings:
   # the paper's grid search: after a full grasp, the smallest opening in 0..15 units at which the
@@ -8,25 +7,25 @@ openings:
   provenance:
     source: slipsim gridsearch --object ID
     seed: 1
-    commit: 8345365
-    date: 2026-12-17T08:36:01Z
+    commit: 56a2fde
+    date: 2026-12-17T11:31:22Z
   objects:
-    train_a: {open_units: 5, time_to_90_s: 4.69, time_to_180_s: 4.89}
-    train_b: {open_units: 9, time_to_90_s: 2.25, time_to_180_s: 2.48}
-    object_3: {open_units: 8, time_to_90_s: 6.46, time_to_180_s: null}
-    object_4: {open_units: 11, time_to_90_s: 1.07, time_to_180_s: null}
-    object_5: {open_units: 8, time_to_90_s: 2.66, time_to_180_s: null}
-    object_6: {open_units: 11, time_to_90_s: 6.3, time_to_180_s: null}
-    object_7: {open_units: 7, time_to_90_s: 6, time_to_180_s: null}
-    object_8: {open_units: 9, time_to_90_s: 2.65, time_to_180_s: null}
+    train_a: {open_units: 3, time_to_90_s: 1.75, time_to_180_s: null}
+    train_b: {open_units: 5, time_to_90_s: 2.42, time_to_180_s: null}
+    object_3: {open_units: 6, time_to_90_s: 1.63, time_to_180_s: 4.78}
+    object_4: {open_units: 9, time_to_90_s: 1.92, time_to_180_s: 5.14}
+    object_5: {open_units: 4, time_to_90_s: 2.6, time_to_180_s: null}
+    object_6: {open_units: 9, time_to_90_s: 2.15, time_to_180_s: 6.6}
+    object_7: {open_units: 3, time_to_90_s: 2.05, time_to_180_s: null}
+    object_8: {open_units: 7, time_to_90_s: 1.55, time_to_180_s: 4.41}
 lookahead:
   # the dpm_stopper's l (close when the prediction v[l] reaches the target): the l with the smallest
   # mean |offset| over the training objects in the sweep l = 0..19
-  dpm_stopper: 2
+  dpm_stopper: 5
   chosen_on: [train_a, train_b]
   trials: 3
   provenance:
     source: slipsim evaluate --lookahead-sweep --objects train_a,train_b --trials 3 --target-deg 90
     seed: 1
-    commit: 8345365
-    date: 2026-12-17T08:36:01Z
+    commit: 56a2fde
+    date: 2026-12-17T11:31:22Z

@@ -29,7 +29,7 @@ namespace {
 // scenes/basics/basics_arm_hold.yaml, its whole 2 s (re-pin: see the top of this file)
 constexpr std::uint64_t kArmHoldHash = 0x4c48bf6c0dc64c8full;
 // scenes/slip/slip_train_b.yaml with 3 s of free slip after the slope (re-pin: see the top of this file)
-constexpr std::uint64_t kSlipTrainBHash = 0x6404fc2a2b2cffbcull;
+constexpr std::uint64_t kSlipTrainBHash = 0xff9eb7bcd77c8dadull;
 
 std::string Hex(std::uint64_t v) {
   std::ostringstream out;

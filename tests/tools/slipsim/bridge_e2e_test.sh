@@ -53,12 +53,18 @@ bridge = list(csv.DictReader(open(sys.argv[2])))
 bad = []
 if len(direct) != len(bridge): bad.append(f"{len(direct)} direct rows, {len(bridge)} bridge rows")
 worst = 0.0
+worst_estimate = 0.0  # the DPM's inputs pass the fingertips' stream: its dynamic channel is peak-held per read
 for d, b in zip(direct, bridge):
-    for key in ("t_s", "phase", "gripper_position", "estimate_deg", "prediction_last_deg"):
+    for key in ("t_s", "phase", "gripper_position"):
         if d[key] != b[key]: bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
+    for key in ("estimate_deg", "prediction_last_deg"):
+        if (d[key] == "") != (b[key] == ""): bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
+        elif d[key]: worst_estimate = max(worst_estimate, abs(float(d[key]) - float(b[key])))
     worst = max(worst, abs(float(d["tool_rotation_deg"]) - float(b["tool_rotation_deg"])))
 if worst > 0.5: bad.append(f"tool rotation differs by {worst:.3f} deg")
-print(f"csv: {len(bridge)} rows, tool rotation within {worst:.3f} deg" + ("" if not bad else "; " + "; ".join(bad[:5])))
+if worst_estimate > 3.0: bad.append(f"the DPM's estimates differ by {worst_estimate:.2f} deg")
+print(f"csv: {len(bridge)} rows, tool rotation within {worst:.3f} deg, DPM estimates within {worst_estimate:.2f} deg"
+      + ("" if not bad else "; " + "; ".join(bad[:5])))
 sys.exit(1 if bad else 0)
 PY
 check "bridge CSV equals the direct run's" test $? -eq 0

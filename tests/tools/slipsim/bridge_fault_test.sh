@@ -37,7 +37,9 @@ if [ "$CASE" = bad_input ]; then
   rc=$?
   check "a bad --gripper: exit 2 (got $rc)" test $rc -eq 2
   check "a bad --gripper: one line naming it" bash -c "test \$(wc -l < '$TMP/b.err') -eq 1 && grep -q 'gripper serial' '$TMP/b.err'"
-  "$SLIPSIM" bridge "$scene" --robot-ip 127.0.0.1 --tactile /dev/null > /dev/null 2> "$TMP/m.err"
+  # the scene's model path made one that cannot exist (the shipped one may have been trained here)
+  sed "s#model: out/reproduce/model.pt#model: $TMP/no_model.pt#" "$scene" > "$TMP/no_model_scene.yaml"
+  "$SLIPSIM" bridge "$TMP/no_model_scene.yaml" --robot-ip 127.0.0.1 --tactile /dev/null > /dev/null 2> "$TMP/m.err"
   rc=$?
   check "a scene's model that is missing: exit 2 (got $rc)" test $rc -eq 2
   # nothing listens on port 1 of this machine

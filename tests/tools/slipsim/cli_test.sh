@@ -109,11 +109,12 @@ check "evaluate --help" test $? -eq 0
 check "oracle run exit 0" test $? -eq 0
 check "oracle text says ORACLE" grep -q "^ORACLE:" "$tmp/oracle.txt"
 "$slipsim" run "$stop" --controller oracle_stopper --set experiment.duration_s=2 --json --csv "$tmp/oracle.csv" >"$tmp/oracle.json"
-check "oracle JSON and CSV" python3 - "$tmp/oracle.json" "$tmp/oracle.csv" <<'PY'
-import csv, json, sys
+check "oracle JSON and CSV" python3 - "$tmp/oracle.json" "$tmp/oracle.csv" "$root/assets/calibration/calibration.yaml" <<'PY'
+import csv, json, re, sys
 d = json.load(open(sys.argv[1]))
 assert d["oracle"] is True and "ORACLE" in d["oracle_notice"] and d["controller"] == "oracle_stopper", d
-assert d["params"]["open_units"] == "9" and d["ticks"] == 200
+shipped = re.search(r"train_b: \{open_units: (\d+)", open(sys.argv[3]).read()).group(1)  # the calibrated opening
+assert d["params"]["open_units"] == shipped and d["ticks"] == 200, (d["params"], shipped)
 rows = list(csv.DictReader(open(sys.argv[2])))
 assert len(rows) == 201 and all(r["oracle"] == "1" for r in rows)
 assert rows[-1]["phase"] in ("slip", "stopped")
