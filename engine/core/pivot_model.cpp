@@ -19,8 +19,7 @@ struct Dynamics {
   double mgd;      // [N m] m g d
   double inertia;  // [kg m^2] I_p
   double limit;    // [N m] contacts * tau_max
-  double viscous;     // [N m s/rad]
-  double saturation;  // [rad/s], 0 = linear
+  double viscous;  // [N m s/rad]
   const PivotParameters* p;  // mass, d, g, contacts and the pad law
 
   // per-pad shear that keeps the COM on its circle: m |a_com - g| / contacts [N]; theta from upright,
@@ -53,8 +52,7 @@ struct Dynamics {
       for (int i = 0; i < 8; ++i) alpha = (gravity - s * PadTorsion(theta, omega, alpha, false)) / inertia;
       return alpha;
     }
-    const double drag = saturation > 0.0 ? viscous * omega / (1.0 + std::abs(omega) / saturation) : viscous * omega;
-    return (gravity - s * limit - drag) / inertia;
+    return (gravity - s * limit - viscous * omega) / inertia;
   }
 
   // regime at omega == 0: stick while the pads can hold gravity, else slip the way gravity pulls
@@ -98,8 +96,6 @@ void CheckParameters(const PivotParameters& p) {
   Require(std::isfinite(p.torsional_limit_per_contact) && p.torsional_limit_per_contact >= 0.0,
           "torsional_limit_per_contact must be >= 0 [N m]");
   Require(std::isfinite(p.viscous) && p.viscous >= 0.0, "viscous must be >= 0 [N m s/rad]");
-  Require(std::isfinite(p.viscous_saturation_speed) && p.viscous_saturation_speed >= 0.0,
-          "viscous_saturation_speed must be >= 0 [rad/s]");
   Require(p.contacts >= 0, "contacts must be >= 0");
   if (p.pad) {
     CheckRubberPadFriction(p.pad->rubber);
@@ -107,8 +103,8 @@ void CheckParameters(const PivotParameters& p) {
     Require(std::isfinite(p.pad->normal_force) && p.pad->normal_force > 0.0, "pad normal_force must be > 0 [N]");
     Require(std::isfinite(p.pad->patch_mean_radius) && p.pad->patch_mean_radius > 0.0,
             "pad patch_mean_radius must be > 0 [m]");
-    Require(p.torsional_limit_per_contact == 0.0 && p.viscous == 0.0 && p.viscous_saturation_speed == 0.0,
-            "with a pad law, torsional_limit_per_contact and the viscous terms must be 0 (the law gives them)");
+    Require(p.torsional_limit_per_contact == 0.0 && p.viscous == 0.0,
+            "with a pad law, torsional_limit_per_contact and viscous must be 0 (the law gives them)");
   }
   Require(std::isfinite(p.gravity) && p.gravity >= 0.0, "gravity must be >= 0 [m/s^2]");
 }
@@ -165,7 +161,7 @@ PivotTrajectory SimulatePivot(const PivotParameters& p, double theta0, double om
   Require(std::isfinite(theta0) && std::isfinite(omega0), "initial state must be finite");
 
   const Dynamics dyn{p.mass * p.gravity * p.com_distance, p.inertia_about_axis,
-                     p.contacts * p.torsional_limit_per_contact, p.viscous, p.viscous_saturation_speed, &p};
+                     p.contacts * p.torsional_limit_per_contact, p.viscous, &p};
 
   // uniform grid k * dt; the last sample lands exactly on duration
   long steps = static_cast<long>(std::ceil(duration / dt - 1e-9));

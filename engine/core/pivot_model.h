@@ -30,11 +30,9 @@ struct PivotParameters {
   double inertia_about_axis = 0.0;           ///< [kg m^2] I_p = I_com + m d^2, > 0 and >= m d^2 (0 = unset)
   double torsional_limit_per_contact = 0.0;  ///< [N m] tau_max of one pad (Coulomb), >= 0
   double viscous = 0.0;                      ///< [N m s/rad] b, viscous torque b * omega while slipping, >= 0
-  /// [rad/s] omega_c: the viscous torque saturates, b omega / (1 + |omega| / omega_c); 0 = linear
-  double viscous_saturation_speed = 0.0;
   int contacts = 2;                          ///< number of pads carrying torsional friction, >= 0
   double gravity = 9.81;                     ///< [m/s^2] g, >= 0
-  /// When set, the pads' rubber law replaces torsional_limit_per_contact and the viscous terms
+  /// When set, the pads' rubber law replaces torsional_limit_per_contact and the viscous term
   /// (which must then be 0): static limit at rest, mu(v) while sliding, the limit-surface coupling.
   std::optional<PivotPadContact> pad;
 };

@@ -61,13 +61,13 @@ PinchPeerSpec PeerSpec(const PeerTask& task) {
 
 PivotQuantities PeerPivotQuantities(const PeerTask& task) { return SlipRig(PeerRigConfig(task)).pivot(); }
 
-PivotParameters PeerOdeParameters(const PivotQuantities& q, double force, bool viscous) {
+PivotParameters PeerOdeParameters(const PivotQuantities& q, double force, bool pad_law) {
   PivotParameters p;
   p.mass = q.mass;
   p.com_distance = q.com_distance;
   p.inertia_about_axis = q.inertia_about_axis;
   p.contacts = 2;
-  if (viscous) {
+  if (pad_law) {
     // the rig's whole pad law: breakaway, rate strengthening, limit-surface coupling
     PivotPadContact pad;
     pad.rubber = q.rubber;
@@ -117,8 +117,8 @@ PivotRun RunRigPivot(const PeerTask& task, double force) {
   return run;
 }
 
-PivotRun RunOdePivot(const PivotQuantities& q, const PeerTask& task, double force, bool viscous) {
-  const PivotTrajectory tr = SimulatePivot(PeerOdeParameters(q, force, viscous), task.tilt, 0.0, task.slip_seconds, kOdeDt);
+PivotRun RunOdePivot(const PivotQuantities& q, const PeerTask& task, double force, bool pad_law) {
+  const PivotTrajectory tr = SimulatePivot(PeerOdeParameters(q, force, pad_law), task.tilt, 0.0, task.slip_seconds, kOdeDt);
   PivotRun run;
   run.normal_force = force;
   const double t90 = tr.TimeToReach(90.0 * kDeg), t150 = tr.TimeToReach(150.0 * kDeg);

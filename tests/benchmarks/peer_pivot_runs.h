@@ -45,13 +45,13 @@ PinchPeerSpec PeerSpec(const PeerTask& task);
 /// The rig's pivot quantities for the task (what the ODE takes).
 PivotQuantities PeerPivotQuantities(const PeerTask& task);
 
-/// The pivot ODE at a per-pad grip force: the rig's whole pad law when `viscous` (breakaway, rate
+/// The pivot ODE at a per-pad grip force: the rig's whole pad law when `pad_law` (breakaway, rate
 /// strengthening, limit-surface coupling), else Coulomb torsion of both pads only.
-PivotParameters PeerOdeParameters(const PivotQuantities& q, double force, bool viscous);
+PivotParameters PeerOdeParameters(const PivotQuantities& q, double force, bool pad_law);
 
 PivotRun RunMujocoPivot(const PinchPeerSpec& spec, const PeerTask& task, double force);
 PivotRun RunRigPivot(const PeerTask& task, double force);
-PivotRun RunOdePivot(const PivotQuantities& q, const PeerTask& task, double force, bool viscous);
+PivotRun RunOdePivot(const PivotQuantities& q, const PeerTask& task, double force, bool pad_law);
 
 /// Times the stepping loop of the first `window` seconds after the release (each model holding and
 /// turning the object), repeated from the release state until `total` simulated seconds are timed.
