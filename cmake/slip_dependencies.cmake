@@ -20,6 +20,8 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Open MPI: runs spread over processes (engine/scale); its C API, from C++
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # The learned model: LibTorch (libtorch-dev; libopenblas0-pthread gives it a fast BLAS) and HDF5 (C API)
 # for datasets.

@@ -18,8 +18,9 @@ add_library(slip_dpm_learning
   dpm_dataset_file.cpp
   dpm_demonstration.cpp
   dpm_samples.cpp
+  dpm_sharded_collect.cpp
 )
-target_link_libraries(slip_dpm_learning PUBLIC slip_dpm slip_core Eigen3::Eigen slip_options
+target_link_libraries(slip_dpm_learning PUBLIC slip_dpm slip_core slip_scale Eigen3::Eigen slip_options
   PRIVATE slip_scenario slip_hdf5 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 # slip_dpm_training: the LibTorch network, its training and the LibTorch archive; linked by
 # slipsim_train, the tests and the benchmark only.

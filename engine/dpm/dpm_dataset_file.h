@@ -9,6 +9,7 @@
 //                baseline_spread_counts, time_to_180_s
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,11 +25,41 @@ struct DpmDataset {
   std::vector<DpmDemonstration> demos;
 };
 
+struct DpmDatasetHeader {
+  double frame_rate_hz = 100.0;        // [Hz]
+  uint64_t collect_seed = 0;
+};
+
+/// Writes a dataset file demonstration by demonstration (memory bounded by one demonstration); the
+/// root attributes go in at Finish. The same demonstrations give the same bytes (no timestamps).
+/// Throws ConfigError("<path>: ...") when the file cannot be written.
+class DpmDatasetWriter {
+ public:
+  DpmDatasetWriter(const std::string& path, const DpmDatasetHeader& header);
+  ~DpmDatasetWriter();
+  DpmDatasetWriter(const DpmDatasetWriter&) = delete;
+  DpmDatasetWriter& operator=(const DpmDatasetWriter&) = delete;
+  /// The next demonstration, as demos/NNNN in the order appended.
+  void Append(const DpmDemonstration& demo);
+  /// An extra string attribute of the root (e.g. a block's description), written at Finish.
+  void SetAttribute(const std::string& name, const std::string& value);
+  int64_t demos() const;
+  /// Writes the root attributes and closes the file.
+  void Finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Writes (replacing) `path`. Throws ConfigError("<path>: ...") when it cannot be written.
 void WriteDpmDataset(const std::string& path, const DpmDataset& dataset);
 
 /// Reads `path`; throws ConfigError("<path>: ...") for a missing or corrupt file, a wrong format or
 /// version, or a demonstration whose datasets disagree in length.
 DpmDataset ReadDpmDataset(const std::string& path);
+
+/// A string attribute of the file's root ("" when absent); ConfigError for a file that is no HDF5.
+std::string ReadDpmDatasetAttribute(const std::string& path, const std::string& name);
 
 }  // namespace slip

@@ -14,11 +14,14 @@
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_collect.h"
 #include "engine/dpm/dpm_dataset_file.h"
+#include "engine/dpm/dpm_sharded_collect.h"
+#include "engine/scale/process_group.h"
 #include "engine/sim/slip_rig.h"
 #include "tools/slipsim/bridge_command.h"
 #include "tools/slipsim/label_stream.h"
 #include "tools/slipsim/object_options.h"
 #include "tools/slipsim/progress_line.h"
+#include "tools/slipsim/sharded_options.h"
 
 namespace slip::cli {
 namespace {
@@ -37,6 +40,7 @@ struct CollectOptions {
   double tilt_deg = defaults.tilt_range * 180.0 / M_PI;
   double friction_pct = defaults.friction_range * 100.0;
   double spread = defaults.baseline_spread;
+  scale::ShardedRunOptions run;  // processes, blocks, resume
   BridgeOptions robot;       // --robot-ip set: on the real robot through the bridge
   std::string labels;        // its label stream: a CSV per demo ("%d" = the demo's index)
 };
@@ -106,51 +110,61 @@ void RunCollect(const CollectOptions& o) {
     }
   }
   // fail before minutes of simulation if the file cannot be written
-  if (!std::ofstream(o.out, std::ios::app)) throw ConfigError(o.out + ": cannot create the file (does the folder exist?)");
+  if (PrintsSummary() && !std::ofstream(o.out, std::ios::app))
+    throw ConfigError(o.out + ": cannot create the file (does the folder exist?)");
   const auto t0 = std::chrono::steady_clock::now();
-  ProgressLine bar(!o.quiet);
+  ProgressLine bar(!o.quiet && PrintsSummary());
   std::string phase;
   const auto report = [&](const std::string& p, int done, int total) {
     if (p != phase && !phase.empty()) bar.Finish();
     phase = p;
     bar.Update(p, done, total);
   };
-  DpmCollectResult r;
+  DpmShardedCollectResult r;
   if (o.robot.robot_ip.empty()) {
-    r = CollectDemonstrations(c, report);
+    r = CollectDemonstrationsToFile(c, o.out, o.run, nlohmann::json::object(), {}, report);
   } else {
     c.jobs = 1;  // one robot: one demonstration at a time, in this thread
+    DpmCollectResult robot;
     try {
-      r = CollectDemonstrations(c, RobotDemoFactory(o, c), report);
+      robot = CollectDemonstrations(c, RobotDemoFactory(o, c), report);
     } catch (const hw::HardwareError& e) {
       bar.Finish();
       fmt::print(stderr, "collect: could not connect: {}\n", e.what());
       throw CLI::RuntimeError(kBridgeExitConnect);
     }
+    DpmDataset ds;
+    ds.collect_seed = c.seed;
+    ds.demos = robot.demos;
+    WriteDpmDataset(o.out, ds);
     r.openings = c.openings;
+    r.demos = static_cast<int>(robot.demos.size());
+    r.skipped = robot.skipped;
+    r.merged = true;
+    for (const DpmDemonstration& d : robot.demos) {
+      r.frames += d.frames();
+      r.reached_180 += d.time_to_180 >= 0.0;
+    }
   }
   bar.Finish();
-  DpmDataset ds;
-  ds.collect_seed = c.seed;
-  ds.demos = r.demos;
-  WriteDpmDataset(o.out, ds);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  size_t frames = 0;
-  int reached = 0;
-  for (const DpmDemonstration& d : r.demos) {
-    frames += d.time.size();
-    reached += d.time_to_180 >= 0.0;
+  const scale::ProcessGroup& group = scale::ProcessGroup::World();
+  if (!PrintsSummary()) return;
+  if (!r.merged) {  // a job-array task: its blocks only
+    fmt::print("{} blocks of {} computed in {:.1f} s (merge them with --merge)\n", r.computed_blocks,
+               scale::BlockDirFor(o.run, o.out), wall);
+    return;
   }
   if (o.json) {
-    nlohmann::json j{{"out", o.out}, {"demos", r.demos.size()}, {"skipped", r.skipped}, {"frames", frames},
-                     {"reached_180", reached}, {"openings_units", r.openings}, {"seed", c.seed},
+    nlohmann::json j{{"out", o.out}, {"demos", r.demos}, {"skipped", r.skipped}, {"frames", r.frames},
+                     {"reached_180", r.reached_180}, {"openings_units", r.openings}, {"seed", c.seed},
+                     {"processes", group.size()}, {"threads_per_process", scale::ThreadsPerProcess(o.jobs)},
                      {"wall_s", wall}};
     std::cout << j.dump(1) << "\n";
   } else {
     for (const auto& [obj, n] : r.openings) fmt::print("opening {}: {} units\n", obj, n);
-    fmt::print("{} demonstrations ({} frames, {} past 180 deg, {} skipped) -> {} in {:.1f} s\n", r.demos.size(),
-               frames, reached, r.skipped, o.out, wall);
+    fmt::print("{} demonstrations ({} frames, {} past 180 deg, {} skipped) -> {} in {:.1f} s on {} process{}\n", r.demos,
+               r.frames, r.reached_180, r.skipped, o.out, wall, group.size(), group.size() == 1 ? "" : "es");
   }
   if (r.skipped > 0) fmt::print(stderr, "warning: {} demonstrations failed physically and were left out\n", r.skipped);
 }
@@ -164,7 +178,7 @@ void AddCollectCommand(CLI::App& app) {
   cmd->add_option("--demos", o->demos, "Demonstrations in all, objects taken in turn")->check(CLI::Range(1, 100000));
   cmd->add_option("--objects", o->objects, "Comma-separated object ids or URDFs");
   cmd->add_option("--seed", o->seed, "Collect seed (each demo's seed derives from it and its index)");
-  cmd->add_option("--jobs", o->jobs, "Worker threads (0 = all cores); the file does not depend on it")
+  cmd->add_option("--jobs", o->jobs, "Worker threads per process (0 = the cores, shared among the processes on this machine); the file does not depend on it")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--open", o->open, "OBJECT=UNITS[,OBJECT=UNITS]: these openings instead of the grid search");
   cmd->add_option("--vary-grasp-mm", o->offset_mm, "Grasp position along the object, uniform +- [mm]")
@@ -175,6 +189,7 @@ void AddCollectCommand(CLI::App& app) {
   cmd->add_option("--baseline-spread", o->spread, "Per-taxel baseline sigma of each demo's sensor [counts]")
       ->check(CLI::Range(0.0, 200.0));
   cmd->add_flag("--json", o->json, "Print a JSON summary");
+  AddShardedRunOptions(cmd, o->run, kDpmDemosPerBlock);
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   AddObjectDefaultsOptions(cmd);
   // on the real robot, through the bridge (README "Running on the real robot")
