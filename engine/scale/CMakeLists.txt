@@ -4,6 +4,7 @@ add_library(slip_scale
   block_directory.cpp
   block_plan.cpp
   block_stage.cpp
+  file_digest.cpp
   process_group.cpp
   sharded_run.cpp
 )

@@ -14,4 +14,5 @@ add_library(slip_scenario
   slip_trajectory_hash.cpp
   stop_evaluation.cpp
 )
-target_link_libraries(slip_scenario PUBLIC slip_episode slip_grasp_procedure slip_sim slip_core PRIVATE slip_config yaml-cpp)
+target_link_libraries(slip_scenario PUBLIC slip_episode slip_grasp_procedure slip_sim slip_core nlohmann_json::nlohmann_json
+  PRIVATE slip_config yaml-cpp)

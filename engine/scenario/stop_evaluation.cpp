@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <sstream>
@@ -182,13 +183,57 @@ StopStats SummarizeStopTrials(const std::vector<StopTrial>& all, const std::vect
   return s;
 }
 
+nlohmann::json StopTrialToJson(const StopTrial& t) {
+  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"offset", number(t.offset)},
+          {"final_angle", number(t.final_angle)},
+          {"stop_time", number(t.stop_time)},
+          {"time_to_target", number(t.time_to_target)},
+          {"stopped", t.stopped},
+          {"failed", t.failed},
+          {"failure", t.failure},
+          {"step_overruns", t.deadlines.step_overruns},
+          {"tick_overruns", t.deadlines.tick_overruns},
+          {"late_reads", t.deadlines.late_reads},
+          {"wall", t.wall}};
+}
+
+StopTrial StopTrialFromJson(const nlohmann::json& j) {
+  auto number = [&](const char* key) {
+    const nlohmann::json& v = j.at(key);
+    return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+  };
+  StopTrial t;
+  t.offset = number("offset");
+  t.final_angle = number("final_angle");
+  t.stop_time = number("stop_time");
+  t.time_to_target = number("time_to_target");
+  t.stopped = j.at("stopped").get<bool>();
+  t.failed = j.at("failed").get<bool>();
+  t.failure = j.at("failure").get<std::string>();
+  t.deadlines.step_overruns = j.at("step_overruns").get<std::int64_t>();
+  t.deadlines.tick_overruns = j.at("tick_overruns").get<std::int64_t>();
+  t.deadlines.late_reads = j.at("late_reads").get<std::int64_t>();
+  t.wall = j.at("wall").get<double>();
+  return t;
+}
+
+StopBatchRunner ThreadedStopBatchRunner(int threads, const StopEvaluationProgress& progress) {
+  return [threads, progress](const std::string& what, int count, const std::function<nlohmann::json(int)>& job) {
+    std::vector<nlohmann::json> out(static_cast<size_t>(count));
+    Parallel(count, threads, [&](int i) { out[static_cast<size_t>(i)] = job(i); }, what, progress);
+    return out;
+  };
+}
+
 StopEvaluationResult EvaluateStopping(const StopEvaluationConfig& opt, const ControllerRegistry& registry,
-                                      const StopEvaluationProgress& progress) {
+                                      const StopEvaluationProgress& progress, const StopBatchRunner& batch_runner) {
   if (opt.trials < 1) throw ConfigError("evaluate: trials: at least 1");
   if (opt.objects.empty()) throw ConfigError("evaluate: no objects");
   const auto t_start = std::chrono::steady_clock::now();
   StopEvaluationResult r;
   r.threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const StopBatchRunner run = batch_runner ? batch_runner : ThreadedStopBatchRunner(r.threads, progress);
   r.objects = opt.objects;
   const std::vector<StopController>& controllers = opt.controllers;
   // fail fast on a bad model or parameters: build each controller once
@@ -199,36 +244,59 @@ StopEvaluationResult EvaluateStopping(const StopEvaluationConfig& opt, const Con
     p.Offer("open_units", "0");
     registry.Create(c.name, p);
   }
-  for (StopObject& o : r.objects) FindOpening(o);
+  const int n_o = static_cast<int>(r.objects.size());
+  // 1. openings of the objects without one (the grid search), one object a job
+  const std::vector<nlohmann::json> openings = run("openings", n_o, [&](int i) {
+    StopObject o = r.objects[static_cast<size_t>(i)];
+    FindOpening(o);
+    return nlohmann::json{{"opening", o.opening}, {"source", o.opening_source}};
+  });
+  for (int i = 0; i < n_o; ++i) {
+    r.objects[static_cast<size_t>(i)].opening = openings[static_cast<size_t>(i)].at("opening").get<int>();
+    r.objects[static_cast<size_t>(i)].opening_source = openings[static_cast<size_t>(i)].at("source").get<std::string>();
+  }
+  // 2. the timed baseline's calibration, one object a job
   const bool timed = std::any_of(controllers.begin(), controllers.end(),
                                  [](const StopController& c) { return c.name == "timed_stopper"; });
-  if (timed)
-    Parallel(static_cast<int>(r.objects.size()), r.threads, [&](int i) { CalibrateTimed(r.objects[i], opt, registry); },
-             "calibrating the timed baseline", progress);
-  // per trial seed a free slip (nothing closes the gripper): does the object reach the target at all?
-  // Seeds where it does not (it sticks at the opening's edge) are no stopping trial for any controller.
-  const int n_o = static_cast<int>(r.objects.size());
-  r.slips.assign(static_cast<size_t>(n_o * opt.trials), 1);
-  Parallel(n_o * opt.trials, r.threads, [&](int i) {
-    const StopObject& o = r.objects[i / opt.trials];
-    const StopController free{"free", "free_slip", {}, false};
-    const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i % opt.trials);
-    r.slips[i] = RunTrial(TrialConfig(o, free, opt, seed, opt.tilt_jitter), registry, opt.target, opt.settle)
-                     .time_to_target >= 0.0;
-  }, "free slips", progress);
-
-  // every (object, controller, trial) run, in parallel
+  if (timed) {
+    const std::vector<nlohmann::json> calibrated = run("calibrating the timed baseline", n_o, [&](int i) {
+      StopObject o = r.objects[static_cast<size_t>(i)];
+      CalibrateTimed(o, opt, registry);
+      return nlohmann::json{{"close_after", o.close_after}, {"time_to_target", o.calibration_time_to_target}};
+    });
+    for (int i = 0; i < n_o; ++i) {
+      r.objects[static_cast<size_t>(i)].close_after = calibrated[static_cast<size_t>(i)].at("close_after").get<double>();
+      r.objects[static_cast<size_t>(i)].calibration_time_to_target =
+          calibrated[static_cast<size_t>(i)].at("time_to_target").get<double>();
+    }
+  }
+  // 3. every run: first per trial seed a free slip (nothing closes the gripper: does the object reach
+  // the target at all? Seeds where it does not are no stopping trial for any controller), then every
+  // (object, controller, trial)
   const int n_c = static_cast<int>(controllers.size());
-  const int runs = n_o * n_c * opt.trials;
+  const int free_slips = n_o * opt.trials, runs = n_o * n_c * opt.trials;
+  const std::vector<nlohmann::json> results = run("trials", free_slips + runs, [&](int i) {
+    if (i < free_slips) {
+      const StopObject& o = r.objects[static_cast<size_t>(i / opt.trials)];
+      const StopController free{"free", "free_slip", {}, false};
+      const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i % opt.trials);
+      return nlohmann::json{{"reaches_target", RunTrial(TrialConfig(o, free, opt, seed, opt.tilt_jitter), registry,
+                                                        opt.target, opt.settle)
+                                                   .time_to_target >= 0.0}};
+    }
+    const int k = i - free_slips;
+    const StopObject& o = r.objects[static_cast<size_t>(k / (n_c * opt.trials))];
+    const StopController c = ControllerAsRun(controllers[static_cast<size_t>((k / opt.trials) % n_c)], o);
+    const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(k % opt.trials);
+    return StopTrialToJson(RunTrial(TrialConfig(o, c, opt, seed, opt.tilt_jitter), registry, opt.target, opt.settle));
+  });
+  r.slips.resize(static_cast<size_t>(free_slips));
+  for (int i = 0; i < free_slips; ++i)
+    r.slips[static_cast<size_t>(i)] = results[static_cast<size_t>(i)].at("reaches_target").get<bool>() ? 1 : 0;
   r.trials.resize(static_cast<size_t>(runs));
-  Parallel(runs, r.threads, [&](int i) {
-    const StopObject& o = r.objects[i / (n_c * opt.trials)];
-    const StopController c = ControllerAsRun(controllers[(i / opt.trials) % n_c], o);
-    const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i % opt.trials);
-    r.trials[i] = RunTrial(TrialConfig(o, c, opt, seed, opt.tilt_jitter), registry, opt.target, opt.settle);
-  }, "trials", progress);
+  for (int k = 0; k < runs; ++k) r.trials[static_cast<size_t>(k)] = StopTrialFromJson(results[static_cast<size_t>(free_slips + k)]);
 
-  r.stats.assign(r.objects.size(), std::vector<StopStats>(n_c));
+  r.stats.assign(r.objects.size(), std::vector<StopStats>(static_cast<size_t>(n_c)));
   for (int oi = 0; oi < n_o; ++oi)
     for (int ci = 0; ci < n_c; ++ci) {
       const auto first = r.trials.begin() + static_cast<long>((oi * n_c + ci) * opt.trials);

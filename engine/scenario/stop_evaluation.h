@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -80,13 +81,25 @@ struct StopEvaluationResult {
 /// slips", "trials"), done and total in it.
 using StopEvaluationProgress = std::function<void(const std::string& what, int done, int total)>;
 
+/// Runs a batch of `count` independent jobs, each giving a JSON value, and returns the values in
+/// index order: on this process's threads (ThreadedStopBatchRunner), or spread over processes in
+/// blocks (the CLI's). `what` names the batch: "openings", "calibrating the timed baseline", "trials".
+using StopBatchRunner = std::function<std::vector<nlohmann::json>(const std::string& what, int count,
+                                                                  const std::function<nlohmann::json(int)>& job)>;
+StopBatchRunner ThreadedStopBatchRunner(int threads, const StopEvaluationProgress& progress);
+
+/// A trial as a batch job's value, and back (exactly: doubles round-trip).
+nlohmann::json StopTrialToJson(const StopTrial& trial);
+StopTrial StopTrialFromJson(const nlohmann::json& json);
+
 /// The timed baseline's calibration seed (trials use seed .. seed + trials - 1).
 constexpr std::uint64_t kStopCalibrationSeed = 1000003;
 
 /// Runs the protocol with controllers from `registry` (throws ConfigError for a bad controller,
 /// parameter or an object that never slips past 90 deg at any opening).
+/// The batches go to `runner` (default: ThreadedStopBatchRunner(config.threads, progress)).
 StopEvaluationResult EvaluateStopping(const StopEvaluationConfig& config, const ControllerRegistry& registry,
-                                      const StopEvaluationProgress& progress = {});
+                                      const StopEvaluationProgress& progress = {}, const StopBatchRunner& runner = {});
 
 /// Statistics over the trials whose seed slips (`slips[i]`); the others are counted, not averaged.
 StopStats SummarizeStopTrials(const std::vector<StopTrial>& trials, const std::vector<char>& slips);

@@ -40,6 +40,7 @@ struct CollectOptions {
   double tilt_deg = defaults.tilt_range * 180.0 / M_PI;
   double friction_pct = defaults.friction_range * 100.0;
   double spread = defaults.baseline_spread;
+  double max_seconds = defaults.max_seconds;
   scale::ShardedRunOptions run;  // processes, blocks, resume
   BridgeOptions robot;       // --robot-ip set: on the real robot through the bridge
   std::string labels;        // its label stream: a CSV per demo ("%d" = the demo's index)
@@ -100,6 +101,7 @@ void RunCollect(const CollectOptions& o) {
   c.tilt_range = o.tilt_deg * M_PI / 180.0;
   c.friction_range = o.friction_pct / 100.0;
   c.baseline_spread = o.spread;
+  c.max_seconds = o.max_seconds;
   for (const std::string& spec : SplitList(o.open)) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos) throw ConfigError("--open " + spec + ": expected OBJECT=UNITS");
@@ -110,8 +112,7 @@ void RunCollect(const CollectOptions& o) {
     }
   }
   // fail before minutes of simulation if the file cannot be written
-  if (PrintsSummary() && !std::ofstream(o.out, std::ios::app))
-    throw ConfigError(o.out + ": cannot create the file (does the folder exist?)");
+  CheckOutputWritable(o.out);
   const auto t0 = std::chrono::steady_clock::now();
   ProgressLine bar(!o.quiet && PrintsSummary());
   std::string phase;
@@ -188,6 +189,9 @@ void AddCollectCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 30.0));
   cmd->add_option("--baseline-spread", o->spread, "Per-taxel baseline sigma of each demo's sensor [counts]")
       ->check(CLI::Range(0.0, 200.0));
+  cmd->add_option("--max-seconds", o->max_seconds, "End a demonstration this long after the slope at the latest [s]")
+      ->check(CLI::Range(0.5, 60.0))
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print a JSON summary");
   AddShardedRunOptions(cmd, o->run, kDpmDemosPerBlock);
   cmd->add_flag("--quiet", o->quiet, "No progress bar");

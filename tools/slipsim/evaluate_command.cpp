@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,6 +20,10 @@
 #include "tools/slipsim/object_options.h"
 #include "tools/slipsim/objects_command.h"
 #include "tools/slipsim/progress_line.h"
+#include "tools/slipsim/sharded_options.h"
+#include "engine/scale/block_stage.h"
+#include "engine/scale/file_digest.h"
+#include "slip_build_info.h"
 
 namespace slip::cli {
 namespace {
@@ -42,7 +47,34 @@ struct Options {
   double settle_s = 1.0;
   double max_duration_s = 14.0;
   bool json = false;
+  std::string out;                // the results as JSON (no timings: the same bytes for any processes)
+  scale::ShardedRunOptions run;   // with --out: blocks, processes, resume
 };
+
+constexpr int kTrialsPerBlock = 16;
+
+// a job-array task (--blocks) has computed its blocks of the trials: nothing to report
+struct SelectedBlocksDone {};
+
+// the batch's block stage: a file-name-safe word
+std::string StageName(const std::string& what) {
+  if (what == "openings") return "openings";
+  if (what == "trials") return "trials";
+  return "calibration";
+}
+
+// what decides the results' bytes
+nlohmann::json EvaluateFingerprint(const Options& opt, const StopEvaluationConfig& config, int block_size) {
+  nlohmann::json objects = nlohmann::json::array(), controllers = nlohmann::json::array();
+  for (const StopObject& o : config.objects)
+    objects.push_back({{"name", o.name}, {"urdf", o.urdf}, {"opening", o.opening}, {"urdf_digest", scale::FileDigest(o.urdf)}});
+  for (const StopController& c : config.controllers) controllers.push_back({{"label", c.label}, {"params", c.params}});
+  return {{"command", "evaluate"}, {"version", SLIP_VERSION}, {"objects", objects}, {"controllers", controllers},
+          {"model_digest", opt.model.empty() ? std::string() : scale::FileDigest(opt.model)},
+          {"trials", config.trials}, {"seed", config.seed}, {"target_rad", config.target},
+          {"tilt_jitter_rad", config.tilt_jitter}, {"settle_s", config.settle}, {"max_duration_s", config.max_duration},
+          {"calibration", CalibrationFile()}, {"block_size", block_size}};
+}
 
 // --objects: all bundled ones, ids or URDF files; bundled objects at their measured opening, others
 // grid-searched by the evaluation
@@ -140,16 +172,52 @@ void Evaluate(const Options& opt) {
   config.max_duration = opt.max_duration_s;
   config.threads = opt.threads;
   for (const StopObject& o : config.objects)
-    if (o.opening < 0) std::cerr << "evaluate: grid search of the opening for " << o.name << "\n";
+    if (o.opening < 0 && PrintsSummary()) std::cerr << "evaluate: grid search of the opening for " << o.name << "\n";
   // a live line on a terminal, plain rate-limited lines in a log (the callback runs under a lock)
   ProgressLine progress;
   std::string batch;
-  const StopEvaluationResult result =
-      EvaluateStopping(config, BuiltinControllers(), [&](const std::string& what, int done, int total) {
-        if (!batch.empty() && what != batch) progress.Finish();
-        batch = what;
-        progress.Update("evaluate: " + what, done, total);
-      });
+  const StopEvaluationProgress report = [&](const std::string& what, int done, int total) {
+    if (!PrintsSummary()) return;
+    if (!batch.empty() && what != batch) progress.Finish();
+    batch = what;
+    progress.Update("evaluate: " + what, done, total);
+  };
+  // with --out: every batch in blocks (OUT.blocks), spread over the MPI processes
+  scale::ProcessGroup& group = scale::ProcessGroup::World();
+  if (opt.out.empty() && group.size() > 1) throw ConfigError("evaluate under mpirun: give --out FILE.json");
+  if (opt.out.empty() && scale::ModeOf(opt.run) != scale::BlockMode::kFresh)
+    throw ConfigError("evaluate: --resume, --blocks and --merge need --out FILE.json");
+  std::unique_ptr<scale::BlockDirectory> dir;
+  StopBatchRunner runner;
+  std::optional<std::vector<int>> selected;
+  const int block_size = opt.run.block_size > 0 ? opt.run.block_size : kTrialsPerBlock;
+  if (!opt.out.empty()) {
+    CheckOutputWritable(opt.out);
+    dir = std::make_unique<scale::BlockDirectory>(group, scale::BlockDirFor(opt.run, opt.out),
+                                                  EvaluateFingerprint(opt, config, block_size), scale::ModeOf(opt.run));
+    const int threads = scale::ThreadsPerProcess(opt.threads);
+    config.threads = threads;
+    runner = [&, threads](const std::string& what, int count, const std::function<nlohmann::json(int)>& job) {
+      scale::StageOptions stage;
+      stage.threads = threads;
+      const std::string name = StageName(what);
+      const scale::BlockPlan plan(count, name == "trials" ? block_size : 1);
+      if (name == "trials" && !opt.run.blocks.empty())
+        stage.selected = scale::ParseBlockSelection(opt.run.blocks, plan.blocks(), "--blocks");
+      stage.progress = [&, what](int done, int total) { report(what, done, total); };
+      std::vector<nlohmann::json> out = scale::RunJsonStage(group, dir.get(), name, plan, stage, job);
+      if (stage.selected) throw SelectedBlocksDone{};
+      return out;
+    };
+  }
+  StopEvaluationResult result;
+  try {
+    result = EvaluateStopping(config, BuiltinControllers(), report, runner);
+  } catch (const SelectedBlocksDone&) {
+    progress.Finish();
+    if (PrintsSummary()) fmt::print("the selected blocks of {} are computed (merge them with --merge)\n", dir->dir());
+    return;
+  }
   progress.Finish();
   const std::vector<StopController>& controllers = config.controllers;
   const std::vector<StopObject>& objects = result.objects;
@@ -205,12 +273,33 @@ void Evaluate(const Options& opt) {
                        {"objects_mean_abs_offset_le_8_deg", within8}, {"objects_mean_abs_offset_le_5_deg", within5},
                        {"objects", objects.size()}});
   }
+  nlohmann::json j{{"target_deg", opt.target_deg}, {"trials", opt.trials}, {"seed", opt.seed},
+                   {"tilt_jitter_deg", opt.tilt_jitter_deg},
+                   {"model", opt.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt.model)},
+                   {"calibration", CalibrationFile()},
+                   {"objects", j_objects}, {"summary", summary}};
+  if (!PrintsSummary()) return;
+  if (!opt.out.empty()) {
+    // the results alone: timings and missed deadlines depend on the machine, not on the run
+    nlohmann::json results = j;
+    for (nlohmann::json& o : results["objects"])
+      for (nlohmann::json& c : o["controllers"]) {
+        c.erase("wall_time_s");
+        c.erase("missed_deadlines");
+      }
+    const std::string temp = dir->TempPath(opt.out);
+    {
+      std::ofstream f(temp);
+      f << results.dump(2) << "\n";
+      if (!f) throw ConfigError(temp + ": cannot write");
+    }
+    dir->Commit(temp, opt.out);
+    if (!opt.run.keep_blocks) dir->Remove();
+  }
   if (opt.json) {
-    nlohmann::json j{{"target_deg", opt.target_deg}, {"trials", opt.trials}, {"seed", opt.seed},
-                     {"tilt_jitter_deg", opt.tilt_jitter_deg}, {"threads", threads}, {"wall_time_s", wall},
-                     {"model", opt.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt.model)},
-                     {"calibration", CalibrationFile()},
-                     {"objects", j_objects}, {"summary", summary}};
+    j["threads"] = threads;
+    j["processes"] = group.size();
+    j["wall_time_s"] = wall;
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -270,6 +359,10 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--max-duration-s", o->max_duration_s, "Episode limit when nothing stops the object [s]")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print JSON instead of a table");
+  cmd->add_option("--out", o->out,
+                  "Write the results as JSON (no timings: the same bytes for any number of processes); runs in "
+                  "blocks (OUT.blocks) that --resume reuses");
+  AddShardedRunOptions(cmd, o->run, kTrialsPerBlock);
   AddObjectDefaultsOptions(cmd);
   cmd->callback([o] { Evaluate(*o); });
 }

@@ -41,3 +41,8 @@ foreach(fault drop_rtde delay malformed gripper_gone tactile_stall protective_st
 endforeach()
 add_test(NAME slipsim_bridge_collect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_collect_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
 set_tests_properties(slipsim_bridge_collect PROPERTIES LABELS scene TIMEOUT 300)
+
+# Scale-out: collect and evaluate under mpirun -np 1/2/4, as a job array and resumed after a kill give
+# the plain run's bytes; bad blocks are one line, exit 2, nothing merged.
+add_test(NAME slipsim_sharded_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sharded_run_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
+set_tests_properties(slipsim_sharded_run PROPERTIES LABELS scene TIMEOUT 900)

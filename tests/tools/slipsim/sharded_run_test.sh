@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Scale-out end to end (README "Scaling out"): `collect` of 64 demonstrations and `evaluate` give the
+# same bytes (sha256) as the plain threaded run under `mpirun -np 1`, `-np 2` and `-np 4 --oversubscribe`,
+# as a job array (--blocks, then --merge) and after a killed run resumed with --resume; a block of
+# another seed, a missing block and a truncated block are one line naming the file, exit 2, and
+# nothing merged.
+# Usage: sharded_run_test.sh SLIPSIM SOURCE_DIR
+set -u
+SLIPSIM=$1
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+# Open MPI refuses root without these (CI runs as root); shared memory without single-copy (containers)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
+failures=0
+check() {
+  local what=$1
+  shift
+  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; failures=$((failures + 1)); fi
+}
+sha() { sha256sum "$1" | cut -d' ' -f1; }
+# one line on stderr naming the file, exit 2, no output written
+expect_error() {
+  local what=$1 file=$2 out=$3
+  shift 3
+  "$@" > /dev/null 2> "$TMP/err"
+  local rc=$?
+  check "$what: exit 2 (got $rc)" test $rc -eq 2
+  check "$what: one line" test "$(grep -c . "$TMP/err")" -eq 1
+  check "$what: names $file ($(head -c 300 "$TMP/err"))" grep -qF "$file" "$TMP/err"
+  check "$what: nothing merged" test ! -e "$out"
+}
+
+collect=(collect --demos 64 --open train_a=3,train_b=5 --max-seconds 1.5 --block-size 8 --quiet)
+"$SLIPSIM" "${collect[@]}" --out "$TMP/plain.h5" --keep-blocks > /dev/null || { echo "FAIL plain collect"; exit 1; }
+ref=$(sha "$TMP/plain.h5")
+check "the plain run keeps its blocks (--keep-blocks)" test -f "$TMP/plain.h5.blocks/demos_00007.h5"
+for np in 1 2 4; do
+  mpirun -np $np --oversubscribe "$SLIPSIM" "${collect[@]}" --out "$TMP/np$np.h5" > "$TMP/np$np.log" 2>&1
+  check "collect under mpirun -np $np: exit 0" test $? -eq 0
+  check "collect under mpirun -np $np: the same bytes" test "$(sha "$TMP/np$np.h5" 2> /dev/null)" = "$ref"
+  check "collect under mpirun -np $np: its blocks are removed" test ! -e "$TMP/np$np.h5.blocks"
+done
+"$SLIPSIM" "${collect[@]}" --out "$TMP/threads1.h5" --jobs 1 > /dev/null
+check "collect on 1 thread: the same bytes" test "$(sha "$TMP/threads1.h5")" = "$ref"
+
+# a job array: two tasks of four blocks each, then the merge
+"$SLIPSIM" "${collect[@]}" --out "$TMP/array.h5" --blocks 0-3 > /dev/null &&
+  "$SLIPSIM" "${collect[@]}" --out "$TMP/array.h5" --blocks 4,5,6,7 > /dev/null
+check "job-array tasks merge nothing" test ! -e "$TMP/array.h5"
+"$SLIPSIM" "${collect[@]}" --out "$TMP/array.h5" --merge > /dev/null
+check "job array + merge: the same bytes" test "$(sha "$TMP/array.h5" 2> /dev/null)" = "$ref"
+
+# a run killed after some blocks, then resumed
+setsid mpirun -np 2 --oversubscribe "$SLIPSIM" "${collect[@]}" --out "$TMP/killed.h5" > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 600); do
+  [[ $(ls "$TMP/killed.h5.blocks"/demos_*.h5 2> /dev/null | wc -l) -ge 2 ]] && break
+  sleep 0.1
+done
+kill -KILL -- -$pid 2> /dev/null
+wait $pid 2> /dev/null
+left=$(ls "$TMP/killed.h5.blocks"/demos_*.h5 2> /dev/null | wc -l)
+check "the killed run left whole blocks ($left of 8)" test "$left" -ge 2 -a "$left" -lt 8
+check "the killed run wrote no output" test ! -e "$TMP/killed.h5"
+expect_error "a fresh run over a killed run's blocks" "killed.h5.blocks" "$TMP/killed.h5" "$SLIPSIM" "${collect[@]}" --out "$TMP/killed.h5"
+"$SLIPSIM" "${collect[@]}" --out "$TMP/killed.h5" --resume > "$TMP/resume.log" 2>&1
+check "resume: exit 0" test $? -eq 0
+check "resume: the same bytes" test "$(sha "$TMP/killed.h5" 2> /dev/null)" = "$ref"
+
+# bad blocks: the plain run's kept blocks, spoiled three ways, merged
+spoil() { rm -rf "$TMP/bad.h5.blocks" "$TMP/bad.h5"; cp -r "$TMP/plain.h5.blocks" "$TMP/bad.h5.blocks"; }
+spoil
+"$SLIPSIM" "${collect[@]}" --seed 2 --out "$TMP/seed2.h5" --blocks 3 > /dev/null
+cp "$TMP/seed2.h5.blocks/demos_00003.h5" "$TMP/bad.h5.blocks/demos_00003.h5"
+expect_error "a block of another seed" "demos_00003.h5" "$TMP/bad.h5" "$SLIPSIM" "${collect[@]}" --out "$TMP/bad.h5" --merge
+check "the other seed is named" grep -q "seed" "$TMP/err"
+spoil
+rm "$TMP/bad.h5.blocks/demos_00005.h5"
+expect_error "a missing block" "demos_00005.h5" "$TMP/bad.h5" "$SLIPSIM" "${collect[@]}" --out "$TMP/bad.h5" --merge
+spoil
+truncate -s 3000 "$TMP/bad.h5.blocks/demos_00002.h5"
+expect_error "a truncated block" "demos_00002.h5" "$TMP/bad.h5" "$SLIPSIM" "${collect[@]}" --out "$TMP/bad.h5" --merge
+spoil
+expect_error "a block folder of other settings" "manifest.json" "$TMP/bad.h5" "$SLIPSIM" "${collect[@]}" --seed 3 --out "$TMP/bad.h5" --resume
+
+# evaluate: the results file, the same bytes for any process count
+evaluate=(evaluate --objects train_a --trials 4 --controller oracle_stopper --baselines --max-duration-s 8 --block-size 3)
+"$SLIPSIM" "${evaluate[@]}" --out "$TMP/eval_plain.json" > /dev/null 2>&1 || { echo "FAIL plain evaluate"; exit 1; }
+eref=$(sha "$TMP/eval_plain.json")
+check "the results hold no timings" bash -c "! grep -q wall_time '$TMP/eval_plain.json'"
+for np in 1 2 4; do
+  mpirun -np $np --oversubscribe "$SLIPSIM" "${evaluate[@]}" --out "$TMP/eval_np$np.json" > "$TMP/eval_np$np.log" 2>&1
+  check "evaluate under mpirun -np $np: the same bytes" test "$(sha "$TMP/eval_np$np.json" 2> /dev/null)" = "$eref"
+done
+"$SLIPSIM" "${evaluate[@]}" --out "$TMP/eval_array.json" --blocks 0 > /dev/null 2>&1 &&
+  "$SLIPSIM" "${evaluate[@]}" --out "$TMP/eval_array.json" --blocks 1-3 > /dev/null 2>&1 &&
+  "$SLIPSIM" "${evaluate[@]}" --out "$TMP/eval_array.json" --merge > /dev/null 2>&1
+check "evaluate as a job array: the same bytes" test "$(sha "$TMP/eval_array.json" 2> /dev/null)" = "$eref"
+
+[[ $failures -eq 0 ]] && echo "all passed" || echo "$failures failed"
+exit $((failures > 0))
