@@ -19,7 +19,7 @@ if(SLIP_RENDER_GL)
   target_compile_definitions(slipsim PRIVATE SLIP_HAS_VIEWER)
 endif()
 target_sources(slipsim PRIVATE bench_command.cpp)
-target_sources(slipsim PRIVATE object_options.cpp object_template_command.cpp progress_line.cpp sharded_options.cpp)
+target_sources(slipsim PRIVATE object_options.cpp object_template_command.cpp progress_line.cpp sharded_options.cpp gridsearch_many.cpp)
 # the hardware bridge: `serve` (the simulator behind the robot's protocols) and `bridge` (a controller
 # on the real robot); engine/hardware links no simulator, the sim glue (SimCell) lives here
 target_sources(slipsim PRIVATE serve_command.cpp sim_cell.cpp bridge_command.cpp bridge_recorder.cpp label_stream.cpp)

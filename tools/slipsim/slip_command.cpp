@@ -13,6 +13,8 @@
 #include "engine/scenario/slip_trajectory_hash.h"
 #include "tools/slipsim/object_options.h"
 #include "tools/slipsim/progress_line.h"
+#include "tools/slipsim/gridsearch_many.h"
+#include "tools/slipsim/sharded_options.h"
 
 namespace slip::cli {
 namespace {
@@ -136,39 +138,45 @@ void AddSlipCommand(CLI::App& app) {
 
 void AddGridSearchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("gridsearch", "Find the opening (0..15 units) at which an object slips past 90 deg within 7 s");
-  auto object = std::make_shared<std::string>();
-  auto json = std::make_shared<bool>(false);
-  auto seed = std::make_shared<uint64_t>(1);
-  cmd->add_option("--object", *object, "Object id or URDF")->required();
-  cmd->add_option("--seed", *seed, "Random seed");
-  cmd->add_flag("--json", *json, "Print JSON");
+  struct Options {
+    std::string object, objects, out;
+    bool json = false;
+    uint64_t seed = 1;
+    int jobs = 0;
+    scale::ShardedRunOptions run;
+  };
+  auto o = std::make_shared<Options>();
+  auto* one = cmd->add_option("--object", o->object, "Object id or URDF");
+  auto* many = cmd->add_option("--objects", o->objects,
+                               "Many objects (comma-separated ids or URDFs, or @FILE with one per line): one an item, "
+                               "spread over threads and MPI processes");
+  one->excludes(many);
+  cmd->add_option("--seed", o->seed, "Random seed");
+  cmd->add_option("--jobs", o->jobs, "Worker threads per process (0 = the cores, shared among the processes here)");
+  cmd->add_option("--out", o->out, "With --objects: write the results (a JSON array in the order given); runs in blocks");
+  cmd->add_flag("--json", o->json, "Print JSON");
+  AddShardedRunOptions(cmd, o->run, 1);
   AddObjectDefaultsOptions(cmd);
-  cmd->callback([=] {
-    SlipRigConfig rig;
-    rig.object_urdf = ResolveObjectUrdf(*object);
-    NoteInferredObject(rig.object_urdf);
-    rig.seed = *seed;
-    ProgressLine progress(!*json);
-    const GridSearchResult g = GridSearchOpening(rig, 15, 7.0, [&](int n) {
-      progress.Update("gridsearch", n, 16, fmt::format("trying opening {}", n));
-    });
-    progress.Finish();
-    if (*json) {
-      nlohmann::json angles = nlohmann::json::array();
-      for (double a : g.max_angle_per_unit) angles.push_back(a * kRadToDeg);
-      std::cout << nlohmann::json{{"object", rig.object_urdf},
-                                  {"opening_units", g.opening_units < 0 ? nlohmann::json(nullptr) : nlohmann::json(g.opening_units)},
-                                  {"time_to_90_s", g.time_to_90 < 0 ? nlohmann::json(nullptr) : nlohmann::json(g.time_to_90)},
-                                  {"time_to_180_s", g.time_to_180 < 0 ? nlohmann::json(nullptr) : nlohmann::json(g.time_to_180)},
-                                  {"max_angle_deg_per_unit", angles}}
-                       .dump(1)
-                << "\n";
-    } else if (g.opening_units < 0) {
-      fmt::print("{}: no opening in 0..15 slips past 90 deg within 7 s\n", rig.object_urdf);
-    } else {
-      fmt::print("{}: opening {} units, time to 90 deg {}, to 180 deg {}\n", rig.object_urdf, g.opening_units,
-                 Seconds(g.time_to_90), Seconds(g.time_to_180));
+  cmd->callback([o] {
+    if (o->object.empty() && o->objects.empty()) throw CLI::ValidationError("--object or --objects", "give one of them");
+    if (!o->object.empty()) {
+      SlipRigConfig rig;
+      rig.object_urdf = ResolveObjectUrdf(o->object);
+      NoteInferredObject(rig.object_urdf);
+      rig.seed = o->seed;
+      ProgressLine progress(!o->json);
+      const GridSearchResult g = GridSearchOpening(rig, 15, 7.0, [&](int n) {
+        progress.Update("gridsearch", n, 16, fmt::format("trying opening {}", n));
+      });
+      progress.Finish();
+      if (o->json) {
+        std::cout << GridSearchJson(rig.object_urdf, g).dump(1) << "\n";
+      } else {
+        PrintGridSearch(GridSearchJson(rig.object_urdf, g));
+      }
+      return;
     }
+    RunManyGridSearches(ReadObjectList(o->objects), o->seed, o->jobs, o->out, o->run, o->json);
   });
 }
 
