@@ -18,9 +18,19 @@ add_library(slip_dpm_learning
   dpm_dataset_file.cpp
   dpm_demonstration.cpp
   dpm_samples.cpp
+  randomization_attrs.cpp
 )
 target_link_libraries(slip_dpm_learning PUBLIC slip_dpm slip_core Eigen3::Eigen slip_options
   PRIVATE slip_scenario slip_hdf5 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+# slip_dpm_randomization: domain randomization for collect: the spec, generated objects (written with
+# tools/asset_gen's URDF, mesh and sidecar writers) and the per-demonstration draws.
+add_library(slip_dpm_randomization
+  domain_randomization.cpp
+  randomized_demo_factory.cpp
+  randomized_objects.cpp
+)
+target_link_libraries(slip_dpm_randomization PUBLIC slip_dpm_learning slip_core slip_options
+  PRIVATE slip_asset_gen_lib slip_sim slip_grasp_procedure slip_config fmt::fmt)
 # slip_dpm_training: the LibTorch network, its training and the LibTorch archive; linked by
 # slipsim_train, the tests and the benchmark only.
 add_library(slip_dpm_training

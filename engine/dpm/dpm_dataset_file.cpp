@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "engine/core/config_error.h"
+#include "engine/dpm/randomization_attrs.h"
 #include "slip_build_info.h"
 
 namespace slip {
@@ -168,6 +169,7 @@ void WriteDpmDataset(const std::string& path, const DpmDataset& ds) {
     WriteAttr(g, "friction_scale", d.friction_scale, path);
     WriteAttr(g, "baseline_spread_counts", d.baseline_spread, path);
     WriteAttr(g, "time_to_180_s", d.time_to_180, path);
+    WriteRandomizationAttrs(g, d, path);
     const hsize_t n = static_cast<hsize_t>(d.frames());
     const hsize_t ds_static[2] = {n, kFrameTaxels}, ds_dyn[2] = {n, kTactilePads}, ds_1[1] = {n},
                   ds_base[1] = {kFrameTaxels};
@@ -215,6 +217,7 @@ DpmDataset ReadDpmDataset(const std::string& path) {
     d.friction_scale = ReadNumberAttr<double>(g, "friction_scale", H5T_NATIVE_DOUBLE, where);
     d.baseline_spread = ReadNumberAttr<double>(g, "baseline_spread_counts", H5T_NATIVE_DOUBLE, where);
     d.time_to_180 = ReadNumberAttr<double>(g, "time_to_180_s", H5T_NATIVE_DOUBLE, where);
+    ReadRandomizationAttrs(g, d, where);
     hsize_t n_static = 0, n_dyn = 0, n_label = 0, n_true = 0, n_time = 0, n_base = 0;
     const auto s = ReadData<uint16_t>(g, "static_frames", H5T_NATIVE_UINT16, 2, kFrameTaxels, n_static, where);
     const auto dy = ReadData<int16_t>(g, "dynamic_frames", H5T_NATIVE_INT16, 2, kTactilePads, n_dyn, where);

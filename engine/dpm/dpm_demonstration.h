@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct DpmDemonstration {
   double friction_scale = 1.0;         // object friction relative to nominal [-]
   double baseline_spread = 0.0;        // per-taxel baseline sigma of this sensor [counts]
   double time_to_180 = -1.0;           // since the slope started [s]; -1 = never reached
+  // domain randomization's draws for this demo, SI units in the names (object_mass_kg, ...); empty
+  // for a plain demo
+  std::map<std::string, double> randomization;
   std::array<uint16_t, kFrameTaxels> baseline{};  // open-gripper baseline [counts]
   // per frame (100 Hz), index-aligned
   std::vector<std::array<uint16_t, kFrameTaxels>> static_frames;  // [counts] raw, baseline included

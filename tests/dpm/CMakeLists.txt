@@ -9,3 +9,10 @@ slip_add_test(slip_dpm_sim_tests sim
 slip_add_test(slip_dpm_alloc_tests unit
   SOURCES dpm_predictor_alloc_test.cpp
   LIBS slip_dpm_training)
+# domain randomization: the spec and generated objects (unit), the per-demo draws through collect (sim)
+slip_add_test(slip_dpm_randomization_tests unit
+  SOURCES domain_randomization_test.cpp
+  LIBS slip_dpm_randomization slip_sim slip_test_support)
+slip_add_test(slip_dpm_randomized_collect_tests sim
+  SOURCES randomized_demo_factory_test.cpp
+  LIBS slip_dpm_randomization slip_sim slip_test_support)

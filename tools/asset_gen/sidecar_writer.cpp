@@ -53,6 +53,7 @@ std::string WriteSidecar(const Sidecar& sidecar) {
     out += std::string("  deformable: ") + Bool(o.deformable) + "\n";
     out += "  grasp_frame: " + o.grasp_frame + "\n";
     out += "  com_distance_mm: " + Fixed(o.com_distance_mm, 1) + "\n";
+    if (!o.material.empty()) out += "  material: " + o.material + "\n";
   }
   return out;
 }

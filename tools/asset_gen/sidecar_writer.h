@@ -33,6 +33,7 @@ struct SidecarObject {
   bool deformable = false;
   std::string grasp_frame = "grasp";
   double com_distance_mm = 0.0;
+  std::string material;  // material preset name (plastic, metal, ...); written only when set
 };
 
 struct Sidecar {

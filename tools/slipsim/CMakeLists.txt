@@ -24,3 +24,6 @@ target_sources(slipsim PRIVATE object_options.cpp object_template_command.cpp pr
 # on the real robot); engine/hardware links no simulator, the sim glue (SimCell) lives here
 target_sources(slipsim PRIVATE serve_command.cpp sim_cell.cpp bridge_command.cpp bridge_recorder.cpp label_stream.cpp)
 target_link_libraries(slipsim PRIVATE slip_hardware)
+# domain randomization: generated object pools
+target_sources(slipsim PRIVATE randomize_objects_command.cpp)
+target_link_libraries(slipsim PRIVATE slip_dpm_randomization)

@@ -14,6 +14,7 @@
 #include "tools/slipsim/inspect_command.h"
 #include "tools/slipsim/object_template_command.h"
 #include "tools/slipsim/objects_command.h"
+#include "tools/slipsim/randomize_objects_command.h"
 #include "tools/slipsim/render_command.h"
 #include "tools/slipsim/run_command.h"
 #include "tools/slipsim/serve_command.h"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   slip::cli::AddViewCommand(app);
   slip::cli::AddObjectsCommand(app);
   slip::cli::AddObjectTemplateCommand(app);
+  slip::cli::AddRandomizeObjectsCommand(app);
   slip::cli::AddSlipCommand(app);
   slip::cli::AddGridSearchCommand(app);
   slip::cli::AddCollectCommand(app);

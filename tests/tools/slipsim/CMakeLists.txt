@@ -41,3 +41,8 @@ foreach(fault drop_rtde delay malformed gripper_gone tactile_stall protective_st
 endforeach()
 add_test(NAME slipsim_bridge_collect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_collect_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
 set_tests_properties(slipsim_bridge_collect PROPERTIES LABELS scene TIMEOUT 300)
+
+# `slipsim randomize-objects` end to end: a pool, its bytes, JSON, a bad spec's exit code
+add_test(NAME slipsim_randomize_objects
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/randomize_objects_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
+set_tests_properties(slipsim_randomize_objects PROPERTIES LABELS scene)
