@@ -69,7 +69,7 @@ TEST(DomainRandomization, ReadsTheSpec) {
 }
 
 TEST(DomainRandomization, TheShippedSpecReads) {
-  const DomainRandomization d = ReadDomainRandomization(SLIP_SOURCE_DIR "/scenes/randomization/default.yaml");
+  const DomainRandomization d = ReadDomainRandomization(SLIP_SOURCE_DIR "/assets/randomization/default.yaml");
   EXPECT_GE(d.pool_size, 1);
   EXPECT_LE(2.0 * d.radius.max, kGripperStroke);
 }

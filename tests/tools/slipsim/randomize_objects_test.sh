@@ -11,7 +11,7 @@ check() {  # check NAME CONDITION...
   local name="$1"; shift
   if "$@"; then :; else echo "FAIL: $name"; fails=$((fails + 1)); fi
 }
-spec="$root/scenes/randomization/default.yaml"
+spec="$root/assets/randomization/default.yaml"
 
 "$slipsim" randomize-objects --spec "$spec" --count 3 --seed 4 --out "$tmp/a" >"$tmp/out" 2>"$tmp/err"
 check "pool: exit 0" test $? -eq 0
