@@ -46,3 +46,8 @@ set_tests_properties(slipsim_bridge_collect PROPERTIES LABELS scene TIMEOUT 300)
 # the plain run's bytes; bad blocks are one line, exit 2, nothing merged.
 add_test(NAME slipsim_sharded_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sharded_run_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
 set_tests_properties(slipsim_sharded_run PROPERTIES LABELS scene TIMEOUT 900)
+
+# `slipsim randomize-objects` end to end: a pool, its bytes, JSON, a bad spec's exit code
+add_test(NAME slipsim_randomize_objects
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/randomize_objects_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR})
+set_tests_properties(slipsim_randomize_objects PROPERTIES LABELS scene)
