@@ -29,6 +29,7 @@ add_library(slip_dpm_randomization
   domain_randomization.cpp
   randomized_demo_factory.cpp
   randomized_objects.cpp
+  shared_object_pool.cpp
 )
 target_link_libraries(slip_dpm_randomization PUBLIC slip_dpm_learning slip_core slip_options
   PRIVATE slip_asset_gen_lib slip_sim slip_grasp_procedure slip_config fmt::fmt)

@@ -28,6 +28,7 @@ struct DpmCollectConfig {
   uint64_t seed = 1;                        // demo i gets its own seed from (seed, i)
   int jobs = 0;                             // worker threads; 0 = all cores
   std::map<std::string, int> openings;      // per object: skip its grid search [units]
+  bool drop_objects_that_never_slip = false;  // leave such objects out (a generated pool) instead of failing
   // variation per demonstration (uniform in +-, a sensor's baseline spread fixed)
   // (the slip at the grid-searched opening is marginal by construction: +-1 mm, +-0.5 deg or +-1 %
   //  alone already spread Training B's time to 180 deg over 1.6..4.4 s, and stall some Training A demos)

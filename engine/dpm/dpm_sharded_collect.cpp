@@ -35,6 +35,7 @@ nlohmann::json CollectFingerprint(const DpmCollectConfig& c, const nlohmann::jso
           {"baseline_frames", c.baseline_frames},
           {"slope_rad", c.slope},
           {"block_size", block_size},
+          {"drop_objects_that_never_slip", c.drop_objects_that_never_slip},
           {"extra", extra}};
 }
 
@@ -145,6 +146,7 @@ DpmShardedCollectResult CollectDemonstrationsToFile(const DpmCollectConfig& c, c
     for (const nlohmann::json& f : found) {
       const std::string object = f.at("object").get<std::string>();
       const int units = f.at("opening_units").get<int>();
+      if (units < 0 && c.drop_objects_that_never_slip) continue;
       if (units < 0)
         throw ConfigError(object + ": object: does not slip past 90 deg within 7 s at any opening 0..15");
       result.openings[object] = units;

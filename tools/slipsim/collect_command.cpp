@@ -15,6 +15,10 @@
 #include "engine/dpm/dpm_collect.h"
 #include "engine/dpm/dpm_dataset_file.h"
 #include "engine/dpm/dpm_sharded_collect.h"
+#include "engine/dpm/domain_randomization.h"
+#include "engine/dpm/randomized_demo_factory.h"
+#include "engine/dpm/shared_object_pool.h"
+#include "engine/scale/file_digest.h"
 #include "engine/scale/process_group.h"
 #include "engine/sim/slip_rig.h"
 #include "tools/slipsim/bridge_command.h"
@@ -42,6 +46,8 @@ struct CollectOptions {
   double spread = defaults.baseline_spread;
   double max_seconds = defaults.max_seconds;
   scale::ShardedRunOptions run;  // processes, blocks, resume
+  std::string randomize;     // a domain-randomization spec: generated objects, drawn settings
+  std::string pool_dir;      // where its objects go ("" = OUT.objects)
   BridgeOptions robot;       // --robot-ip set: on the real robot through the bridge
   std::string labels;        // its label stream: a CSV per demo ("%d" = the demo's index)
 };
@@ -122,7 +128,20 @@ void RunCollect(const CollectOptions& o) {
     bar.Update(p, done, total);
   };
   DpmShardedCollectResult r;
-  if (o.robot.robot_ip.empty()) {
+  if (o.robot.robot_ip.empty() && !o.randomize.empty()) {
+    // a generated pool (shared by every process), each demo's object and settings drawn
+    const DomainRandomization spec = ReadDomainRandomization(o.randomize);
+    const std::string pool_dir = o.pool_dir.empty() ? o.out + ".objects" : o.pool_dir;
+    const std::vector<GeneratedObject> pool = PublishObjectPool(spec, c.seed, pool_dir);
+    c.objects.clear();
+    for (const GeneratedObject& g : pool) c.objects.push_back(g.urdf);
+    c.drop_objects_that_never_slip = true;
+    const nlohmann::json extra{{"randomize_digest", scale::FileDigest(o.randomize)}, {"pool_dir", pool_dir}};
+    r = CollectDemonstrationsToFile(
+        c, o.out, o.run, extra,
+        [&](const std::map<std::string, int>& openings) { return RandomizedDemoFactory(c, spec, pool, openings); },
+        report);
+  } else if (o.robot.robot_ip.empty()) {
     r = CollectDemonstrationsToFile(c, o.out, o.run, nlohmann::json::object(), {}, report);
   } else {
     c.jobs = 1;  // one robot: one demonstration at a time, in this thread
@@ -192,6 +211,10 @@ void AddCollectCommand(CLI::App& app) {
   cmd->add_option("--max-seconds", o->max_seconds, "End a demonstration this long after the slope at the latest [s]")
       ->check(CLI::Range(0.5, 60.0))
       ->capture_default_str();
+  cmd->add_option("--randomize", o->randomize,
+                  "Domain randomization: a spec (YAML, README \"Domain randomization\"); the demos draw generated "
+                  "objects and their settings from it (--objects, --open and --vary-* do not apply)");
+  cmd->add_option("--pool-dir", o->pool_dir, "With --randomize: the generated objects' folder (default: OUT.objects)");
   cmd->add_flag("--json", o->json, "Print a JSON summary");
   AddShardedRunOptions(cmd, o->run, kDpmDemosPerBlock);
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
