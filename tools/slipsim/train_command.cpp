@@ -3,6 +3,8 @@
 #include <memory>
 #include <utility>
 
+#include "tools/slipsim/sharded_options.h"
+
 namespace slip::cli {
 
 void AddTrainCommand(CLI::App& app, std::function<void(const TrainOptions&)> run) {
@@ -31,6 +33,11 @@ void AddTrainCommand(CLI::App& app, std::function<void(const TrainOptions&)> run
   cmd->add_option("--threads", c.threads, "LibTorch threads (0 = all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", o->json, "Print the training record as JSON");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
+  cmd->add_option("--sweep", o->sweep,
+                  "A hyper-parameter search: every combination of the file's values (YAML: hidden, dense1, dense2, "
+                  "dropout, lr, batch, seed, epochs, patience -> lists); --out names its results (JSON), the models go "
+                  "to OUT.models/; one at a time per process: mpirun -np N trains N at once");
+  AddShardedRunOptions(cmd, o->run, 1);
   cmd->callback([o, run = std::move(run)] { run(*o); });
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/dpm/dpm_training.h"
+#include "engine/scale/sharded_run.h"
 
 namespace slip::cli {
 
@@ -14,6 +15,8 @@ struct TrainOptions {
   DpmTrainConfig config;
   bool json = false;
   bool quiet = false;
+  std::string sweep;             // a hyper-parameter sweep file: --out names its results (JSON)
+  scale::ShardedRunOptions run;  // the sweep's blocks and processes
 };
 
 /// `slipsim train`: the DPM from an HDF5 dataset -> model files. Declared once for both programs:

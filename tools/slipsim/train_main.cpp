@@ -18,6 +18,7 @@
 #include "slip_build_info.h"
 #include "tools/slipsim/progress_line.h"
 #include "tools/slipsim/train_command.h"
+#include "tools/slipsim/train_sweep.h"
 
 namespace slip::cli {
 namespace {
@@ -25,6 +26,13 @@ namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 void RunTrain(const TrainOptions& o) {
+  if (!o.sweep.empty()) {
+    const DpmDataset data = ReadDpmDataset(o.data);
+    RunTrainSweep(
+        o, [&](const DpmTrainConfig& c) { return TrainDpm(data, c); },
+        [](const std::string& path, const DpmTrainResult& r) { SaveDpmModel(path, r.model); });
+    return;
+  }
   const DpmDataset dataset = ReadDpmDataset(o.data);
   ProgressLine bar(!o.quiet);
   const DpmTrainResult r = TrainDpm(dataset, o.config, [&](const DpmEpochReport& e, int batch, int batches) {

@@ -6,7 +6,7 @@
 # nothing merged.
 # Usage: sharded_run_test.sh SLIPSIM SOURCE_DIR
 set -u
-SLIPSIM=$1
+SLIPSIM=$1 SRC=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 # Open MPI refuses root without these (CI runs as root); shared memory without single-copy (containers)
@@ -82,6 +82,26 @@ truncate -s 3000 "$TMP/bad.h5.blocks/demos_00002.h5"
 expect_error "a truncated block" "demos_00002.h5" "$TMP/bad.h5" "$SLIPSIM" "${collect[@]}" --out "$TMP/bad.h5" --merge
 spoil
 expect_error "a block folder of other settings" "manifest.json" "$TMP/bad.h5" "$SLIPSIM" "${collect[@]}" --seed 3 --out "$TMP/bad.h5" --resume
+
+# a randomized collect: the generated pool is shared by the processes, the bytes are the plain run's
+sed 's/^pool_size: .*/pool_size: 3/' "$SRC/assets/randomization/default.yaml" > "$TMP/spec.yaml"
+randomized=(collect --demos 8 --randomize "$TMP/spec.yaml" --max-seconds 1.5 --block-size 4 --quiet)
+"$SLIPSIM" "${randomized[@]}" --out "$TMP/rand_plain.h5" > /dev/null 2>&1
+check "randomized collect: exit 0" test -f "$TMP/rand_plain.h5"
+mpirun -np 2 --oversubscribe "$SLIPSIM" "${randomized[@]}" --out "$TMP/rand_np2.h5" > /dev/null 2>&1
+check "randomized collect under mpirun -np 2: the same bytes" \
+  test "$(sha "$TMP/rand_np2.h5" 2> /dev/null)" = "$(sha "$TMP/rand_plain.h5")"
+check "the pool has its objects" test "$(ls -d "$TMP"/rand_np2.h5.objects/rand_* | wc -l)" -eq 3
+
+# a hyper-parameter sweep of train: the same results and models for any process count
+printf 'hidden: [8, 16]\n' > "$TMP/sweep.yaml"
+sweep=(train --data "$TMP/plain.h5" --sweep "$TMP/sweep.yaml" --epochs 2 --dense1 16 --dense2 8 --quiet)
+"$SLIPSIM" "${sweep[@]}" --out "$TMP/sweep_plain.json" > /dev/null 2> "$TMP/sweep.err"
+check "train --sweep: exit 0 ($(tail -1 "$TMP/sweep.err"))" test -f "$TMP/sweep_plain.json"
+mpirun -np 2 --oversubscribe "$SLIPSIM" "${sweep[@]}" --out "$TMP/sweep_np2.json" > /dev/null 2>&1
+check "train --sweep under mpirun -np 2: the same results" \
+  test "$(sed 's/sweep_np2/sweep_plain/g' "$TMP/sweep_np2.json" | sha256sum)" = "$(sha256sum < "$TMP/sweep_plain.json")"
+check "train --sweep under mpirun -np 2: every model written" test -f "$TMP/sweep_np2.json.models/config_0001.pt"
 
 # evaluate: the results file, the same bytes for any process count
 evaluate=(evaluate --objects train_a --trials 4 --controller oracle_stopper --baselines --max-duration-s 8 --block-size 3)
