@@ -83,8 +83,6 @@ DomainRandomization ReadDomainRandomization(const std::string& path) {
 
   DomainRandomization d;
   d.source = path;
-  d.shapes = {{"cylinder", 1.0}, {"prism", 1.0}, {"bottle", 1.0}, {"tube", 1.0}};
-  d.materials = {{"plastic", 1.0}, {"metal", 1.0}};
   if (root["pool_size"]) d.pool_size = r.Integer(root["pool_size"], "pool_size", 1, 1000000);
   d.shapes = ReadWeights(r, root, "shapes", d.shapes, ShapeList());
   d.materials = ReadWeights(r, root, "materials", d.materials, MaterialList());

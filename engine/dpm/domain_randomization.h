@@ -26,8 +26,10 @@ struct DrawIntRange {
 struct DomainRandomization {
   std::string source;                    // the file read (for messages)
   int pool_size = 16;                    // distinct objects to generate [-]
-  std::map<std::string, double> shapes;  // cylinder, prism, bottle, tube -> weight (>= 0, one > 0) [-]
-  std::map<std::string, double> materials;  // material preset (plastic, metal, cardboard, foam) -> weight [-]
+  // cylinder, prism, bottle, tube -> weight (>= 0, one > 0) [-]
+  std::map<std::string, double> shapes{{"cylinder", 1.0}, {"prism", 1.0}, {"bottle", 1.0}, {"tube", 1.0}};
+  // material preset (plastic, metal, cardboard, foam) -> weight (>= 0, one > 0) [-]
+  std::map<std::string, double> materials{{"plastic", 1.0}, {"metal", 1.0}};
 
   // objects (per object, from the object's own seed)
   DrawRange radius{0.016, 0.032};        // half the width across the grasp axis [m]

@@ -163,6 +163,11 @@ Eigen::Vector4d Colour(const std::string& material) {
 bool Draw(const DomainRandomization& spec, DrawStream& rng, GeneratedObject& o) {
   o.shape = Pick(rng, spec.shapes);
   o.material = Pick(rng, spec.materials);
+  const bool known_shape = o.shape == "cylinder" || o.shape == "prism" || o.shape == "bottle" || o.shape == "tube";
+  if (!known_shape || !FindMaterialPreset(o.material))
+    throw ConfigError(fmt::format("{}: shapes and materials need a known name with a weight > 0 ({}; {})",
+                                  spec.source.empty() ? "randomization spec" : spec.source, DomainShapeNames(),
+                                  MaterialPresetNames()));
   o.radius = RoundTo(rng.In(spec.radius), 1e-4);
   o.length = RoundTo(rng.In(spec.length), 1e-4);
   o.mass = RoundTo(rng.In(spec.mass), 1e-3);

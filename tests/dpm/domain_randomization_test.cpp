@@ -222,5 +222,13 @@ TEST(RandomizedObjects, ASpecWithNoValidObjectSaysSo) {
   }
 }
 
+TEST(RandomizedObjects, ASpecBuiltInCodeNeedsKnownNames) {
+  testing::TempDir dir;
+  DomainRandomization spec;  // the defaults generate
+  EXPECT_NO_THROW(GenerateObject(spec, 1, 0, dir.Path("pool")));
+  spec.materials = {{"wood", 1.0}};
+  EXPECT_THROW(GenerateObject(spec, 1, 0, dir.Path("pool")), ConfigError);
+}
+
 }  // namespace
 }  // namespace slip
