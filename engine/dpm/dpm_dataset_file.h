@@ -6,7 +6,9 @@
 //                datasets static_frames uint16 [N,56], dynamic_frames int16 [N,2], label_angle f64 [N] [rad],
 //                true_angle f64 [N] [rad], time f64 [N] [s], baseline uint16 [56];
 //                attrs object, opening_units, seed, grasp_offset_m, object_tilt_rad, friction_scale,
-//                baseline_spread_counts, time_to_180_s
+//                baseline_spread_counts, time_to_180_s, and in a randomized collect randomized_<name> (f64)
+// A block of a sharded collect (OUT.blocks/demos_NNNNN.h5) is the same format with a root attribute
+// `block` (JSON: stage, block, first, count, skipped, fingerprint).
 
 #include <cstdint>
 #include <memory>
