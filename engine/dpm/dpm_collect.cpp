@@ -18,10 +18,6 @@
 namespace slip {
 namespace {
 
-constexpr int kGridMaxUnits = 15;         // the paper's range of openings: 0..15 units
-constexpr double kGridSeconds = 7.0;      // it slips past 90 deg within 7 s
-constexpr double kProcedureBudget = 6.0;  // [s] robot time allowed before the slope
-
 uint64_t SplitMix(uint64_t z) {
   z += 0x9e3779b97f4a7c15ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -47,6 +43,10 @@ void ParallelFor(int n, int jobs, Fn fn) {
   for (auto& t : threads) t.join();
 }
 
+}  // namespace
+
+namespace {
+
 // the accelerometer model on the simulated object, and the truth beside it
 class SimLabelSource final : public DpmLabelSource {
  public:
@@ -60,48 +60,9 @@ class SimLabelSource final : public DpmLabelSource {
   const SimRobot& robot_;
 };
 
-// the grid search of all objects at once: tasks ordered by opening, a task skipped once a smaller
-// opening of its object has slipped (so the smallest slipping opening is always evaluated)
-std::map<std::string, int> GridSearchAll(const std::vector<std::string>& objects, int jobs,
-                                         const DpmCollectProgress& progress) {
-  const int n_obj = static_cast<int>(objects.size());
-  std::vector<std::atomic<int>> found(n_obj);
-  for (auto& f : found) f = kGridMaxUnits + 1;
-  std::vector<std::string> urdf(n_obj);
-  for (int k = 0; k < n_obj; ++k) urdf[k] = ResolveObjectUrdf(objects[k]);
-  std::atomic<int> done{0};
-  std::mutex progress_mutex;
-  const int tasks = n_obj * (kGridMaxUnits + 1);
-  ParallelFor(tasks, jobs, [&](int task) {
-    const int k = task % n_obj, n = task / n_obj;
-    if (found[k] > n) {
-      SlipRigConfig rig;
-      rig.object_urdf = urdf[k];
-      SlipProcedureConfig p;
-      p.opening_units = n;
-      p.seconds = kGridSeconds;
-      const SlipResult r = RunSlip(rig, p);
-      if (!r.failed && r.max_angle > M_PI / 2) {
-        int cur = found[k];
-        while (n < cur && !found[k].compare_exchange_weak(cur, n)) {
-        }
-      }
-    }
-    if (progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress("gridsearch", ++done, tasks);
-    }
-  });
-  std::map<std::string, int> openings;
-  for (int k = 0; k < n_obj; ++k) {
-    if (found[k] > kGridMaxUnits)
-      throw ConfigError(objects[k] + ": object: does not slip past 90 deg within 7 s at any opening 0..15");
-    openings[objects[k]] = found[k];
-  }
-  return openings;
-}
-
 }  // namespace
+
+std::unique_ptr<DpmLabelSource> MakeSimLabelSource(const SimRobot& robot) { return std::make_unique<SimLabelSource>(robot); }
 
 uint64_t DpmDemoSeed(uint64_t seed, int index) { return SplitMix(SplitMix(seed) ^ static_cast<uint64_t>(index)); }
 
@@ -198,13 +159,13 @@ DpmDemoFactory SimDemoFactory(const DpmCollectConfig& c, const std::map<std::str
     rig.friction_scale = 1.0 + c.friction_range * u(rng);
     rig.tactile.counts.baseline_spread = c.baseline_spread;
     robot.baseline_frames = c.baseline_frames;
-    robot.duration = kProcedureBudget + c.max_seconds;
+    robot.duration = kDpmProcedureBudget + c.max_seconds;
     FreeSlipConfig free;
     free.grasp.open_units = openings.at(object);
     free.grasp.slope = c.slope;
     DpmDemoSetup setup;
     auto sim = std::make_unique<SimRobot>(robot);
-    setup.labels = std::make_unique<SimLabelSource>(*sim);
+    setup.labels = MakeSimLabelSource(*sim);
     setup.robot = std::move(sim);
     setup.controller = std::make_unique<FreeSlipController>(free);
     setup.info.object = object;
@@ -267,8 +228,23 @@ DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmColle
       to_search.push_back(o);
     }
   }
-  if (!to_search.empty()) {
-    for (const auto& [o, n] : GridSearchAll(to_search, jobs, progress)) openings[o] = n;
+  // one object a task (the grid search of each is sequential: it stops at the first slipping opening)
+  std::vector<int> found(to_search.size(), -1);
+  std::atomic<int> searched{0};
+  std::mutex progress_mutex;
+  ParallelFor(static_cast<int>(to_search.size()), jobs, [&](int k) {
+    SlipRigConfig rig;
+    rig.object_urdf = ResolveObjectUrdf(to_search[static_cast<size_t>(k)]);
+    found[static_cast<size_t>(k)] = GridSearchOpening(rig).opening_units;
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress("gridsearch", ++searched, static_cast<int>(to_search.size()));
+    }
+  });
+  for (size_t k = 0; k < to_search.size(); ++k) {
+    if (found[k] < 0)
+      throw ConfigError(to_search[k] + ": object: does not slip past 90 deg within 7 s at any opening 0..15");
+    openings[to_search[k]] = found[k];
   }
 
   // 2. the demos on the simulated robot

@@ -22,6 +22,10 @@
 
 namespace slip {
 
+class SimRobot;
+
+constexpr double kDpmProcedureBudget = 6.0;  // [s] robot time allowed a demo before the slope
+
 struct DpmCollectConfig {
   int demos = 200;                          // demonstrations in all, objects taken in turn
   std::vector<std::string> objects{"train_a", "train_b"};
@@ -106,7 +110,7 @@ struct DpmCollectResult {
 DpmCollectResult CollectDemonstrations(const DpmCollectConfig& config, const DpmDemoFactory& factory,
                                        const DpmCollectProgress& progress = {});
 
-/// In simulation: the grid-searched opening of each object (in parallel over objects and openings),
+/// In simulation: the grid-searched opening of each object (in parallel over objects),
 /// then the demos on SimRobot (SimDemoFactory). Throws ConfigError for an unknown object or an object
 /// that never slips in 0..15 units.
 DpmCollectResult CollectDemonstrations(const DpmCollectConfig& config, const DpmCollectProgress& progress = {});
@@ -114,6 +118,9 @@ DpmCollectResult CollectDemonstrations(const DpmCollectConfig& config, const Dpm
 /// The simulated set-ups: demo i on config.objects[i % n] at its opening, seeded with DpmDemoSeed,
 /// the grasp offset, initial tilt and friction varied, the accelerometer model as labels.
 DpmDemoFactory SimDemoFactory(const DpmCollectConfig& config, const std::map<std::string, int>& openings);
+
+/// The accelerometer model on a simulated robot's object as labels, its true angle beside them.
+std::unique_ptr<DpmLabelSource> MakeSimLabelSource(const SimRobot& robot);
 
 /// The seed of demo `index` under collect seed `seed` (splitmix64 of both).
 uint64_t DpmDemoSeed(uint64_t seed, int index);

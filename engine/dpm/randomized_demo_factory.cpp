@@ -11,21 +11,7 @@
 namespace slip {
 namespace {
 
-constexpr int kMaxOpening = 15;           // the grid search's range of openings [units]
-constexpr double kProcedureBudget = 6.0;  // [s] robot time allowed before the slope (as collect's)
-
-// the accelerometer model on the simulated object, the truth beside it
-class RigLabels final : public DpmLabelSource {
- public:
-  explicit RigLabels(const SimRobot& robot) : robot_(robot) {}
-  DpmLabel Read(const Observation&) override {
-    const SlipRigTruth& truth = robot_.rig().truth();
-    return {truth.label_angle, truth.angle};
-  }
-
- private:
-  const SimRobot& robot_;
-};
+constexpr int kMaxOpening = 15;  // the grid search's range of openings [units]
 
 }  // namespace
 
@@ -53,13 +39,13 @@ DpmDemoFactory RandomizedDemoFactory(const DpmCollectConfig& c, const DomainRand
     rig.tactile.counts.baseline_spread = rng.In(spec.baseline_spread);
     rig.tactile.counts.noise_sigma = rng.In(spec.noise_sigma);
     robot.baseline_frames = c.baseline_frames;
-    robot.duration = kProcedureBudget + c.max_seconds;
+    robot.duration = kDpmProcedureBudget + c.max_seconds;
     FreeSlipConfig free;
     free.grasp.open_units = std::clamp(grid + offset, 0, kMaxOpening);
     free.grasp.slope = c.slope;
     DpmDemoSetup setup;
     auto sim = std::make_unique<SimRobot>(robot);
-    setup.labels = std::make_unique<RigLabels>(*sim);
+    setup.labels = MakeSimLabelSource(*sim);
     setup.robot = std::move(sim);
     setup.controller = std::make_unique<FreeSlipController>(free);
     DpmDemonstration& info = setup.info;
