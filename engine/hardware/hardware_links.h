@@ -74,7 +74,8 @@ class ArmLink {
   /// Connects (RTDE handshake, recipes, start; uploads the control program when motion is allowed).
   virtual void Connect() = 0;
   virtual void Disconnect() noexcept = 0;
-  /// RTDE output frequency actually granted [Hz] (125 on CB3, up to 500 on e-Series).
+  /// RTDE output frequency the controller sends at [Hz]: its control rate (125 on CB3, 500 on
+  /// e-Series) over the divider floor(rate / requested), e.g. 125 Hz on a CB3 asked for 100.
   virtual double frequency_hz() const noexcept = 0;
   /// Blocks until the next state package or `timeout_s` [s]; false on timeout or a broken link.
   virtual bool WaitState(UrArmState& out, double timeout_s) noexcept = 0;

@@ -111,6 +111,7 @@ std::unique_ptr<hw::HardwareRobot> MakeHardwareRobot(const BridgeOptions& o, con
   }
   hw::FingertipLinkConfig tactile;
   tactile.device = o.tactile;
+  tactile.frame_rate_hz = config.description.tactile_rate_hz;
   return std::make_unique<hw::HardwareRobot>(std::make_unique<hw::UrArmLink>(arm), std::move(gripper),
                                              std::make_unique<hw::FingertipLink>(tactile), config);
 }

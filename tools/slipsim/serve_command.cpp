@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -100,6 +101,16 @@ void RunServe(const ServeOptions& o) {
   ur_config.secondary_port = Port(o.secondary_port, "secondary-port");
   ur_config.dashboard_port = Port(o.dashboard_port, "dashboard-port");
   ur_config.frequency_hz = robot.tick_rate_hz;
+  // a controller whose RTDE rate is the tick: a CB3 at 125 Hz, else an e-Series (500 Hz) at a divider
+  // (the client reckons the rate it gets from the controller's version)
+  const double e_series_divider = 500.0 / robot.tick_rate_hz;
+  if (std::abs(robot.tick_rate_hz - 125.0) > 1e-9) {
+    if (std::abs(e_series_divider - std::round(e_series_divider)) > 1e-9)
+      throw ConfigError(fmt::format("{}: control rate {} Hz: the served UR streams at a CB3's 125 Hz or at 500 Hz / n "
+                                    "(an e-Series), e.g. 100 Hz",
+                                    o.scene, robot.tick_rate_hz));
+    ur_config.version = hw::UrControllerVersion{5, 11, 8, 112059};
+  }
   ur_config.log = [](const std::string& line) { Note(line); };
   hw::UrSimServer ur(ur_config);
   ur.Start();
@@ -108,7 +119,9 @@ void RunServe(const ServeOptions& o) {
   urcap_config.port = Port(o.urcap_port, "urcap-port");
   hw::RobotiqUrcapServer urcap(bank, urcap_config);
   hw::RobotiqModbusServer modbus(bank);
-  hw::FingertipStreamServer fingertips;
+  hw::FingertipStreamServerConfig fingertip_config;
+  fingertip_config.frame_period_ms = static_cast<int>(std::lround(1000.0 / robot.rig.tactile.frame_rate_hz));
+  hw::FingertipStreamServer fingertips(fingertip_config);
   // machine-readable: one "name value" per line, then "ready"
   std::printf("rtde_port %d\nprimary_port %d\nsecondary_port %d\ndashboard_port %d\nurcap_port %d\n", ur.rtde_port(),
               ur.primary_port(), ur.secondary_port(), ur.dashboard_port(), urcap.port());

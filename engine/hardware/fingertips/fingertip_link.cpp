@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -37,6 +38,18 @@ void FingertipLink::Connect() {
     throw HardwareError("tactile " + dev + ": autosend period " + std::to_string(config_.autosend_period_ms) +
                         " ms outside 1..255");
   }
+  const double sets = 1000.0 / (config_.frame_rate_hz * config_.autosend_period_ms);
+  const long long whole = std::llround(sets);
+  if (!(config_.frame_rate_hz > 0.0) || whole < 1 || std::abs(sets - static_cast<double>(whole)) > 1e-6) {
+    char why[160];
+    std::snprintf(why, sizeof(why), "frame rate %g Hz is not a whole number of %d ms AUTOSEND periods",
+                  config_.frame_rate_hz, config_.autosend_period_ms);
+    throw HardwareError("tactile " + dev + ": " + why);
+  }
+  if (config_.max_queued_frames < 1 || config_.max_queued_frames > kQueueCapacity) {
+    throw HardwareError("tactile " + dev + ": max_queued_frames " + std::to_string(config_.max_queued_frames) +
+                        " outside 1.." + std::to_string(kQueueCapacity));
+  }
   try {
     port_.Open(dev);
   } catch (const HardwareError& e) {
@@ -55,9 +68,14 @@ void FingertipLink::Connect() {
   };
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    sets_per_frame_ = static_cast<int>(whole);
+    queue_limit_ = config_.max_queued_frames;
+    head_ = queued_ = 0;
     latest_ = TactileFrame{};
+    have_latest_ = false;
     peak_ = {};
-    sets_ = sets_taken_ = packets_ = bad_packets_ = 0;
+    pending_sets_ = 0;
+    sets_ = frames_ = frames_dropped_ = packets_ = bad_packets_ = 0;
     failed_ = false;
     have_version_ = false;
     reader_reason_[0] = '\0';
@@ -149,21 +167,34 @@ void FingertipLink::ReadLoop() noexcept {
           std::lock_guard<std::mutex> lock(mutex_);
           ++packets_;
           if (err != FingertipRecordError::kNone) ++bad_packets_;
-          if (!complete) return;
-          latest_ = assembler.frame();
-          latest_.time = now;
-          const bool first = sets_ == sets_taken_;
-          for (std::size_t f = 0; f < peak_.size(); ++f) {
-            const int d = latest_.d[f];
-            if (first || std::abs(d) > std::abs(static_cast<int>(peak_[f]))) peak_[f] = latest_.d[f];
-          }
-          ++sets_;
+          if (complete) AddSet(assembler.frame(), now);
         },
         [&](FingertipFrameEvent) {
           std::lock_guard<std::mutex> lock(mutex_);
           ++bad_packets_;
         });
   }
+}
+
+void FingertipLink::AddSet(const TactileFrame& set, double now) noexcept {
+  for (std::size_t f = 0; f < peak_.size(); ++f) {
+    const int d = set.d[f];
+    if (pending_sets_ == 0 || std::abs(d) > std::abs(static_cast<int>(peak_[f]))) peak_[f] = set.d[f];
+  }
+  ++sets_;
+  if (++pending_sets_ < sets_per_frame_) return;
+  pending_sets_ = 0;
+  if (queued_ == queue_limit_) {  // the caller fell behind: drop the oldest
+    head_ = (head_ + 1) % kQueueCapacity;
+    --queued_;
+    ++frames_dropped_;
+  }
+  TactileFrame& out = queue_[static_cast<std::size_t>((head_ + queued_) % kQueueCapacity)];
+  out = set;
+  out.d = peak_;
+  out.time = now;
+  ++queued_;
+  ++frames_;
 }
 
 bool FingertipLink::Latest(TactileFrame& frame, bool& fresh) noexcept {
@@ -177,19 +208,20 @@ bool FingertipLink::Latest(TactileFrame& frame, bool& fresh) noexcept {
     SetReason(reason_, "tactile %s: not connected%s", config_.device.c_str(), "");
     return false;
   }
-  if (sets_ == 0) return true;
-  frame = latest_;
-  if (sets_ != sets_taken_) {
+  if (queued_ > 0) {
+    latest_ = queue_[static_cast<std::size_t>(head_)];
+    head_ = (head_ + 1) % kQueueCapacity;
+    --queued_;
+    have_latest_ = true;
     fresh = true;
-    frame.d = peak_;
-    sets_taken_ = sets_;
   }
+  if (have_latest_) frame = latest_;
   return true;
 }
 
 FingertipLinkCounters FingertipLink::counters() const noexcept {
   std::lock_guard<std::mutex> lock(mutex_);
-  return {packets_, sets_, bad_packets_};
+  return {packets_, sets_, bad_packets_, frames_, frames_dropped_};
 }
 
 }  // namespace slip::hw

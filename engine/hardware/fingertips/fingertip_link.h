@@ -22,6 +22,12 @@ struct FingertipLinkConfig {
   int autosend_period_ms = 1;     ///< AUTOSEND period [ms] 1..255 (the sensor streams at up to 1 kHz)
   double version_timeout_s = 2.0; ///< [s] Connect waits this long for the GET_VERSION reply
   bool check_crc = false;         ///< drop packets whose crc8 is wrong (Robotiq's SDKs never check it)
+  /// [Hz] frames Latest delivers; each merges 1000 / (frame_rate_hz * autosend_period_ms) data sets
+  /// (the frame period must be a whole number of AUTOSEND periods)
+  double frame_rate_hz = 100.0;
+  /// frames kept for Latest; when more are waiting the oldest is dropped (counted), so a caller
+  /// that reads slower than the frame rate lags by at most this many frames
+  int max_queued_frames = 4;
 };
 
 /// What the reader has seen (for tests and the bridge's log).
@@ -29,6 +35,8 @@ struct FingertipLinkCounters {
   std::uint64_t packets = 0;      ///< well-formed packets
   std::uint64_t data_sets = 0;    ///< complete data sets (closed by a dynamic record)
   std::uint64_t bad_packets = 0;  ///< packets dropped or cut short (bad length, crc, record)
+  std::uint64_t frames = 0;       ///< frames completed (sets_per_frame data sets each)
+  std::uint64_t frames_dropped = 0;  ///< frames dropped unread (more than max_queued_frames waiting)
 };
 
 class FingertipLink : public TactileLink {
@@ -39,19 +47,27 @@ class FingertipLink : public TactileLink {
   FingertipLink& operator=(const FingertipLink&) = delete;
 
   /// Opens the device, asks its version, starts AUTOSEND and the reader. Throws HardwareError
-  /// "tactile DEVICE: problem" (no device, no version reply).
+  /// "tactile DEVICE: problem" (no device, no version reply, a frame rate that is not a whole
+  /// number of AUTOSEND periods).
   void Connect() override;
   /// AUTOSEND 0, stops the reader, closes the device.
   void Disconnect() noexcept override;
+  /// The oldest frame not handed out yet (fresh = true), else the latest handed out (fresh = false).
   bool Latest(TactileFrame& frame, bool& fresh) noexcept override;
   const char* failure_reason() const noexcept override { return reason_.data(); }
 
   /// The firmware's version string from GET_VERSION (after Connect).
   const std::string& firmware_version() const noexcept { return version_; }
   FingertipLinkCounters counters() const noexcept;
+  /// Data sets merged into one frame (after Connect).
+  int sets_per_frame() const noexcept { return sets_per_frame_; }
 
  private:
   void ReadLoop() noexcept;
+  /// One complete data set into the frame being built; queues the frame when it is complete.
+  void AddSet(const TactileFrame& set, double now) noexcept;  // holds mutex_
+
+  static constexpr int kQueueCapacity = 64;
 
   FingertipLinkConfig config_;
   SerialPort port_;
@@ -59,10 +75,18 @@ class FingertipLink : public TactileLink {
   std::thread reader_;
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;  // guards everything below
-  TactileFrame latest_{};
-  std::array<std::int16_t, 2> peak_{};
+  int sets_per_frame_ = 1;
+  int queue_limit_ = 4;
+  std::array<TactileFrame, kQueueCapacity> queue_{};  // frames not handed out yet, oldest at head_
+  int head_ = 0;
+  int queued_ = 0;
+  TactileFrame latest_{};      // the latest frame handed out
+  bool have_latest_ = false;
+  std::array<std::int16_t, kTactilePads> peak_{};  // of the frame being built
+  int pending_sets_ = 0;       // data sets in the frame being built
   std::uint64_t sets_ = 0;
-  std::uint64_t sets_taken_ = 0;
+  std::uint64_t frames_ = 0;
+  std::uint64_t frames_dropped_ = 0;
   std::uint64_t packets_ = 0;
   std::uint64_t bad_packets_ = 0;
   bool failed_ = false;

@@ -62,12 +62,17 @@ std::size_t EncodeFingertipDataSet(const TactileFrame& frame, std::uint8_t comma
     for (int t = 0; t < kTaxelsPerPad; ++t) PutBigEndian16(frame.s[static_cast<std::size_t>(pad * kTaxelsPerPad + t)], data + 1 + 2 * t);
     n += EncodeFingertipPacket(command, data, 1 + 2 * kTaxelsPerPad, out + n);
   }
+  return n + EncodeFingertipDynamicPacket(frame.d, command, out + n);
+}
+
+std::size_t EncodeFingertipDynamicPacket(const std::array<std::int16_t, kTactilePads>& d, std::uint8_t command,
+                                         std::uint8_t* out) noexcept {
+  std::uint8_t data[2 * 3];
   for (int pad = 0; pad < kTactilePads; ++pad) {
     data[3 * pad] = static_cast<std::uint8_t>(static_cast<int>(FingertipRecordType::kDynamic) | pad << kFingerShift);
-    PutBigEndian16(static_cast<std::uint16_t>(frame.d[static_cast<std::size_t>(pad)]), data + 3 * pad + 1);
+    PutBigEndian16(static_cast<std::uint16_t>(d[static_cast<std::size_t>(pad)]), data + 3 * pad + 1);
   }
-  n += EncodeFingertipPacket(command, data, 6, out + n);
-  return n;
+  return EncodeFingertipPacket(command, data, sizeof(data), out);
 }
 
 const char* FingertipFrameEventName(FingertipFrameEvent event) noexcept {

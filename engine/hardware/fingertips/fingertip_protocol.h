@@ -54,6 +54,14 @@ std::size_t EncodeFingertipPacket(std::uint8_t command, const std::uint8_t* data
 constexpr std::size_t kFingertipSetBytes =
     2 * (kFingertipHeaderBytes + 1 + 2 * kTaxelsPerPad) + kFingertipHeaderBytes + 2 * 3;
 
+/// Bytes of one packet with both fingers' dynamic records.
+constexpr std::size_t kFingertipDynamicPacketBytes = kFingertipHeaderBytes + 2 * 3;
+
+/// Writes one packet with both fingers' dynamic records `d` [counts] (command byte `command`) to
+/// `out`; returns kFingertipDynamicPacketBytes.
+std::size_t EncodeFingertipDynamicPacket(const std::array<std::int16_t, kTactilePads>& d, std::uint8_t command,
+                                         std::uint8_t* out) noexcept;
+
 /// Writes the data set of `frame` (command byte `command`) to `out` (kFingertipSetBytes); returns
 /// kFingertipSetBytes.
 std::size_t EncodeFingertipDataSet(const TactileFrame& frame, std::uint8_t command, std::uint8_t* out) noexcept;

@@ -11,14 +11,21 @@ namespace {
 
 constexpr double kReadPollS = 0.02;
 constexpr double kWriteTimeoutS = 0.05;
-// unread bytes beyond which a data set is dropped rather than queued (about eight sets)
-constexpr long kMaxBacklogBytes = 8 * static_cast<long>(kFingertipSetBytes);
+constexpr int kMaxFramePeriodMs = 64;
+// the bytes of the largest frame: the statics and kMaxFramePeriodMs dynamic packets
+constexpr std::size_t kMaxFrameBytes = kFingertipSetBytes + (kMaxFramePeriodMs - 1) * kFingertipDynamicPacketBytes;
+// unread bytes beyond which a frame is dropped rather than queued (about eight frames)
+constexpr long kMaxBacklogFrames = 8;
 
 }  // namespace
 
 FingertipStreamServer::FingertipStreamServer(FingertipStreamServerConfig config) : config_(std::move(config)) {
   if (config_.version.size() > kFingertipMaxData) {
     throw HardwareError("tactile server: version string longer than 60 bytes");
+  }
+  if (config_.frame_period_ms < 1 || config_.frame_period_ms > kMaxFramePeriodMs) {
+    throw HardwareError("tactile server: frame period " + std::to_string(config_.frame_period_ms) + " ms outside 1.." +
+                        std::to_string(kMaxFramePeriodMs));
   }
   thread_ = std::thread([this] { Serve(); });
 }
@@ -34,28 +41,46 @@ void FingertipStreamServer::Stop() noexcept {
 }
 
 FingertipServerCounters FingertipStreamServer::counters() const noexcept {
-  return {commands_.load(), bad_packets_.load(), sets_sent_.load(), sets_dropped_.load()};
+  return {commands_.load(), bad_packets_.load(), sets_sent_.load(), frames_sent_.load(), frames_dropped_.load()};
+}
+
+int FingertipStreamServer::sets_per_frame() const noexcept {
+  const int period = period_ms_.load();
+  return period > 0 ? std::max(1, config_.frame_period_ms / period) : 1;
 }
 
 void FingertipStreamServer::Publish(const TactileFrame& frame) noexcept {
   std::lock_guard<std::mutex> lock(write_mutex_);
   latest_ = frame;
-  if (period_ms_.load() != 0) SendSet(frame);
+  if (period_ms_.load() != 0) SendFrame(frame);
 }
 
-void FingertipStreamServer::SendSet(const TactileFrame& frame) noexcept {
+void FingertipStreamServer::SendFrame(const TactileFrame& frame) noexcept {
   if (!pty_.is_open()) return;
+  const int sets = sets_per_frame();
+  const std::size_t frame_bytes = kFingertipSetBytes + static_cast<std::size_t>(sets - 1) * kFingertipDynamicPacketBytes;
   const long backlog = pty_.PendingToClient();
-  if (backlog < 0 || backlog > kMaxBacklogBytes) {
-    ++sets_dropped_;
+  if (backlog < 0 || backlog > kMaxBacklogFrames * static_cast<long>(frame_bytes)) {
+    ++frames_dropped_;
     return;
   }
-  std::uint8_t out[kFingertipSetBytes];
-  const std::size_t n = EncodeFingertipDataSet(frame, static_cast<std::uint8_t>(FingertipCommand::kAutosendSync), out);
-  if (pty_.Write(out, n, kWriteTimeoutS)) {
-    ++sets_sent_;
+  // the statics and the first set (dynamic 0), the sets between, the last set with the peak
+  constexpr auto kCommand = static_cast<std::uint8_t>(FingertipCommand::kAutosendSync);
+  std::uint8_t out[kMaxFrameBytes];
+  TactileFrame quiet = frame;
+  quiet.d = {};
+  std::size_t n = 0;
+  if (sets == 1) {
+    n = EncodeFingertipDataSet(frame, kCommand, out);
   } else {
-    ++sets_dropped_;
+    n = EncodeFingertipDataSet(quiet, kCommand, out);
+    for (int k = 1; k < sets; ++k) n += EncodeFingertipDynamicPacket((k + 1 == sets ? frame : quiet).d, kCommand, out + n);
+  }
+  if (pty_.Write(out, n, kWriteTimeoutS)) {
+    sets_sent_ += static_cast<std::uint64_t>(sets);
+    ++frames_sent_;
+  } else {
+    ++frames_dropped_;
   }
 }
 

@@ -204,13 +204,15 @@ void UrArmLink::Connect() {
     throw HardwareError(s.Where() + ": frequency " + std::to_string(hz) + " Hz above the controller's " +
                         std::to_string(max_hz) + " Hz");
   }
-  const int divider = static_cast<int>(std::floor(max_hz / hz));
-  if (s.config.allow_motion && divider >= s.config.watchdog_cycles) {
-    throw HardwareError(s.Where() + ": at " + std::to_string(hz) + " Hz the bridge counts every " +
-                        std::to_string(divider) + " control cycles, too slow for a watchdog of " +
-                        std::to_string(s.config.watchdog_cycles) + " cycles");
+  // the controller sends every divider-th control cycle (v1 has no frequency: every cycle)
+  const int divider = s.rtde.protocol() >= 2 ? static_cast<int>(std::floor(max_hz / hz + 1e-9)) : 1;
+  if (s.config.allow_motion && s.config.watchdog_cycles < 2) {
+    throw HardwareError(s.Where() + ": a watchdog of " + std::to_string(s.config.watchdog_cycles) +
+                        " cycle trips between two of the bridge's counter changes: give it at least 2");
   }
-  s.granted_hz = s.rtde.protocol() >= 2 ? hz : max_hz;
+  // the program counts control cycles; the bridge changes the counter once per state package
+  s.params.watchdog_cycles = s.config.watchdog_cycles * divider;
+  s.granted_hz = max_hz / divider;
   const std::string base = std::to_string(s.config.register_base + kUrStateRegister);
   s.rtde.SetupOutputs({"timestamp", "actual_q", "actual_qd", "target_q", "actual_TCP_pose", "robot_mode",
                        "safety_mode", "runtime_state", "speed_scaling", "output_int_register_" + base},

@@ -27,8 +27,9 @@ struct UrArmLinkConfig {
   double lookahead_time_s = 0.1;       ///< [s] servoj lookahead_time, 0.03..0.2
   double servoj_gain = 300.0;          ///< [-] servoj gain, 100..2000
   double stop_deceleration = 4.0;      ///< [rad/s^2] stopj deceleration for kStop and the watchdog
-  /// The program stops the arm when the bridge's cycle counter has not changed for this many control
-  /// cycles (at 125 Hz, 5 = 40 ms).
+  /// The program stops the arm when the bridge's cycle counter has not changed for this many of the
+  /// bridge's cycles (state packages; the program counts watchdog_cycles x the frequency divider
+  /// control cycles): at 125 Hz, 5 = 40 ms. At least 2 with motion allowed.
   int watchdog_cycles = 5;
   /// First RTDE input/output register the link uses (24..47 are the RTDE clients' range since CB3 3.9;
   /// 0..23 may be held by a fieldbus).

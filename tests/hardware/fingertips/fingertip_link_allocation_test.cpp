@@ -24,7 +24,7 @@ TEST(FingertipLinkAllocationTest, StreamingAndLatestAllocateNothing) {
   TactileFrame got;
   bool fresh = false;
   server.Publish(sent);  // first set through every path before counting
-  while (link.counters().data_sets < 1) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (link.counters().frames < 1) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_TRUE(link.Latest(got, fresh));
   const long news = testing_support::Allocations();
   const long heap = testing_support::HeapCalls();
@@ -33,7 +33,7 @@ TEST(FingertipLinkAllocationTest, StreamingAndLatestAllocateNothing) {
     sent.d[0] = static_cast<std::int16_t>(i);
     server.Publish(sent);
     const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
-    while (link.counters().data_sets < static_cast<std::uint64_t>(i + 2) && std::chrono::steady_clock::now() < end) {
+    while (link.counters().frames < static_cast<std::uint64_t>(i + 2) && std::chrono::steady_clock::now() < end) {
       std::this_thread::yield();
     }
     ASSERT_TRUE(link.Latest(got, fresh));

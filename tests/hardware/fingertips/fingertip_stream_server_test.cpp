@@ -81,8 +81,9 @@ TEST(FingertipStreamServerTest, NobodyReadingDropsSetsInsteadOfBlocking) {
   for (int i = 0; i < 200; ++i) server.Publish(Frame(1, 0, 0));
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
   const FingertipServerCounters c = server.counters();
-  EXPECT_EQ(c.sets_sent + c.sets_dropped, 200u);
-  EXPECT_GT(c.sets_dropped, 0u);
+  EXPECT_EQ(c.frames_sent + c.frames_dropped, 200u);
+  EXPECT_EQ(c.sets_sent, 10 * c.frames_sent);  // 10 ms frames at 1 ms
+  EXPECT_GT(c.frames_dropped, 0u);
 }
 
 }  // namespace
