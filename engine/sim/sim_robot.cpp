@@ -38,11 +38,15 @@ void SimRobot::Connect() {
   // physics step's frames come at the frame rate; a failed step ends the collection, Read then fails)
   rig_->HoldObject(true);
   baseline_.Reset();
+  baseline_frames_.clear();
   const double frame_period = 1.0 / config_.rig.tactile.frame_rate_hz;
   const int max_steps = static_cast<int>(std::ceil((config_.baseline_frames + 1) * frame_period / config_.rig.world.dt));
   for (int i = 0; i < max_steps && !baseline_.ready(); ++i) {
     if (rig_->Step() == StepStatus::kFailed) break;
-    if (rig_->tactile().FrameReady()) baseline_.Add(rig_->tactile().frame());
+    if (rig_->tactile().FrameReady()) {
+      baseline_.Add(rig_->tactile().frame());
+      baseline_frames_.push_back(rig_->tactile().frame());
+    }
   }
   t0_ = rig_->time();
   first_read_ = true;

@@ -14,6 +14,7 @@
 // - the fingers close at the commanded speed register (20..150 mm/s), not instantly.
 
 #include <memory>
+#include <vector>
 
 #include "engine/core/robot_interface.h"
 #include "engine/core/tactile_baseline.h"
@@ -61,6 +62,8 @@ class SimRobot final : public RobotInterface {
   const SimRobotConfig& config() const { return config_; }
   /// True once the simulated person has let go of the object.
   bool released() const { return released_; }
+  /// The frames the baseline averaged at Connect, in order (the last is the first Read's frame).
+  const std::vector<TactileFrame>& baseline_frames() const { return baseline_frames_; }
 
  private:
   void Fill(Observation& obs) const;
@@ -72,6 +75,7 @@ class SimRobot final : public RobotInterface {
   int steps_per_tick_ = 1;
   double t0_ = 0.0;                      // rig time at the end of Connect [s]
   TactileBaseline baseline_;
+  std::vector<TactileFrame> baseline_frames_;
   bool fresh_ = false;
   bool first_read_ = true;
   IoStatus ended_ = IoStatus::kOk;       // kFinished or kFailed once Read or Write returned it

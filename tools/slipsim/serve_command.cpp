@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "engine/core/config_error.h"
 #include "engine/hardware/fingertips/fingertip_stream_server.h"
@@ -143,10 +145,21 @@ void RunServe(const ServeOptions& o) {
   bool connected = false;
   auto deadline = Clock::now();
   std::uint64_t inputs_at_publish = 0;  // input packages counted just before the latest publish
+  std::size_t open_frames_sent = 0;     // of the episode cell's open-gripper frames, before it takes over
   auto publish = [&] {
     inputs_at_publish = ur.counters().rtde_inputs_received;
     bank.SetStatus(cell->gripper_status());
-    if (cell->tactile_fresh() && !Due(o.tactile_stall_at, cell->time())) fingertips.Publish(cell->tactile_frame());
+    if (cell->tactile_fresh() && !Due(o.tactile_stall_at, cell->time())) {
+      // while a lock-stepped client captures its open-gripper baseline, it streams the frames the
+      // episode's cell took its own baseline from (then that cell's last one), so both baselines
+      // and the episode's first frame are the ones `slipsim run` has
+      const std::vector<TactileFrame>* open = fresh && streaming ? &fresh->robot().baseline_frames() : nullptr;
+      if (open && !open->empty()) {
+        if (fingertips.Publish((*open)[std::min(open_frames_sent, open->size() - 1)])) ++open_frames_sent;
+      } else {
+        fingertips.Publish(cell->tactile_frame());
+      }
+    }
     ur.PublishState(cell->ArmState(0));
   };
   bool published_first = false;

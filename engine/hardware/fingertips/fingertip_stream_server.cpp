@@ -49,20 +49,20 @@ int FingertipStreamServer::sets_per_frame() const noexcept {
   return period > 0 ? std::max(1, config_.frame_period_ms / period) : 1;
 }
 
-void FingertipStreamServer::Publish(const TactileFrame& frame) noexcept {
+bool FingertipStreamServer::Publish(const TactileFrame& frame) noexcept {
   std::lock_guard<std::mutex> lock(write_mutex_);
   latest_ = frame;
-  if (period_ms_.load() != 0) SendFrame(frame);
+  return period_ms_.load() != 0 && SendFrame(frame);
 }
 
-void FingertipStreamServer::SendFrame(const TactileFrame& frame) noexcept {
-  if (!pty_.is_open()) return;
+bool FingertipStreamServer::SendFrame(const TactileFrame& frame) noexcept {
+  if (!pty_.is_open()) return false;
   const int sets = sets_per_frame();
   const std::size_t frame_bytes = kFingertipSetBytes + static_cast<std::size_t>(sets - 1) * kFingertipDynamicPacketBytes;
   const long backlog = pty_.PendingToClient();
   if (backlog < 0 || backlog > kMaxBacklogFrames * static_cast<long>(frame_bytes)) {
     ++frames_dropped_;
-    return;
+    return false;
   }
   // the statics and the first set (dynamic 0), the sets between, the last set with the peak
   constexpr auto kCommand = static_cast<std::uint8_t>(FingertipCommand::kAutosendSync);
@@ -79,9 +79,10 @@ void FingertipStreamServer::SendFrame(const TactileFrame& frame) noexcept {
   if (pty_.Write(out, n, kWriteTimeoutS)) {
     sets_sent_ += static_cast<std::uint64_t>(sets);
     ++frames_sent_;
-  } else {
-    ++frames_dropped_;
+    return true;
   }
+  ++frames_dropped_;
+  return false;
 }
 
 void FingertipStreamServer::Serve() noexcept {

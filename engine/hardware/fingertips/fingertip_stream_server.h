@@ -41,8 +41,9 @@ class FingertipStreamServer {
   FingertipStreamServer& operator=(const FingertipStreamServer&) = delete;
 
   const std::string& device_path() const noexcept { return pty_.slave_path(); }
-  /// Keeps `frame` as the latest and, while AUTOSEND is on, sends it. noexcept, allocation-free.
-  void Publish(const TactileFrame& frame) noexcept;
+  /// Keeps `frame` as the latest and, while AUTOSEND is on, sends it (true; false when no client
+  /// streams or the frame was dropped). noexcept, allocation-free.
+  bool Publish(const TactileFrame& frame) noexcept;
   /// True while a client has AUTOSEND on.
   bool streaming() const noexcept { return period_ms_.load() != 0; }
   /// The AUTOSEND period the client asked for [ms] (0 = stopped); the stream follows Publish.
@@ -55,7 +56,7 @@ class FingertipStreamServer {
 
  private:
   void Serve() noexcept;
-  void SendFrame(const TactileFrame& frame) noexcept;  // holds write_mutex_
+  bool SendFrame(const TactileFrame& frame) noexcept;  // holds write_mutex_
 
   FingertipStreamServerConfig config_;
   PseudoTerminal pty_;

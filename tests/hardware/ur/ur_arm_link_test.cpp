@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "engine/hardware/ur/ur_script_sender.h"
@@ -117,6 +118,19 @@ class UrArmLinkTest : public ::testing::Test {
   std::mutex log_mutex_;
   std::vector<std::string> server_log_;
 };
+
+TEST_F(UrArmLinkTest, FrequencyIsTheRateTheControllerSendsAtNotTheRateAskedFor) {
+  // a CB3 (125 Hz) sends every floor(125 / f)-th cycle: asked for 100 Hz it sends every cycle
+  for (const auto& [asked, sent] : {std::pair{100.0, 125.0}, std::pair{62.5, 62.5}, std::pair{50.0, 62.5},
+                                    std::pair{0.0, 125.0}}) {
+    UrArmLinkConfig c = LinkConfig(false);
+    c.frequency_hz = asked;
+    UrArmLink link(c);
+    link.Connect();
+    EXPECT_DOUBLE_EQ(link.frequency_hz(), sent) << "asked for " << asked << " Hz";
+    link.Disconnect();
+  }
+}
 
 TEST_F(UrArmLinkTest, DryRunReadsStateAndSendsNoMotion) {
   UrArmLink link(LinkConfig(false));

@@ -1,8 +1,17 @@
 #!/usr/bin/env bash
 # The hardware bridge end to end on loopback: `slipsim bridge --allow-motion` against `slipsim serve
 # --lock-step` (same scene and seed) ends within 3 deg of `slipsim run` of the scene, and its CSV
-# equals the direct run's: same ticks, phases, gripper positions and estimates, the tool rotation
-# within 0.5 deg (the servoj stream at the tick rate instead of the simulator's UR cycle).
+# equals the direct run's within the latency the bridge adds:
+# - same ticks, phases and gripper positions;
+# - the DPM's estimate and last prediction equal (to the CSV's 1e-4 deg) until the arm first moves:
+#   every tactile frame, the open-gripper baseline included, reaches the controller unchanged, once,
+#   in its own tick;
+# - from then on the latency is one tick (10 ms): the bridge's servoj target goes out at the end of
+#   a tick and the served arm steps to it during the next RTDE cycle, where the simulator's own drive
+#   interpolates it within the tick at its UR cycle (8 ms). So each bridge value lies within the
+#   direct run's values of the ticks before, at and after it, give or take 1 deg (the object's slip
+#   follows the slightly different arm path; measured on Training A: estimate 0.26 deg, the
+#   prediction 0.5 s ahead 0.82 deg), and the tool rotation within 0.5 deg.
 # Usage: bridge_e2e_test.sh SLIPSIM SOURCE_DIR MODEL_WRITER CONTROLLER (timed_stopper | dpm_stopper)
 #        [GRIPPER: modbus (default) | urcap]
 set -u
@@ -52,18 +61,35 @@ direct = list(csv.DictReader(open(sys.argv[1])))
 bridge = list(csv.DictReader(open(sys.argv[2])))
 bad = []
 if len(direct) != len(bridge): bad.append(f"{len(direct)} direct rows, {len(bridge)} bridge rows")
-worst = 0.0
-worst_estimate = 0.0  # the DPM's inputs pass the fingertips' stream: its dynamic channel is peak-held per read
-for d, b in zip(direct, bridge):
+LATENCY_TICKS, AFTER_MOTION_DEG, EXACT_DEG = 1, 1.0, 1e-4
+moved = next((k for k, b in enumerate(bridge) if b["arm_command"] != "hold"), len(bridge))
+worst_tool = worst_same_tick = worst_before = 0.0
+worst_excess = {"estimate_deg": 0.0, "prediction_last_deg": 0.0}
+for k, (d, b) in enumerate(zip(direct, bridge)):
     for key in ("t_s", "phase", "gripper_position"):
         if d[key] != b[key]: bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
+    worst_tool = max(worst_tool, abs(float(d["tool_rotation_deg"]) - float(b["tool_rotation_deg"])))
     for key in ("estimate_deg", "prediction_last_deg"):
-        if (d[key] == "") != (b[key] == ""): bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
-        elif d[key]: worst_estimate = max(worst_estimate, abs(float(d[key]) - float(b[key])))
-    worst = max(worst, abs(float(d["tool_rotation_deg"]) - float(b["tool_rotation_deg"])))
-if worst > 0.5: bad.append(f"tool rotation differs by {worst:.3f} deg")
-if worst_estimate > 3.0: bad.append(f"the DPM's estimates differ by {worst_estimate:.2f} deg")
-print(f"csv: {len(bridge)} rows, tool rotation within {worst:.3f} deg, DPM estimates within {worst_estimate:.2f} deg"
+        if (d[key] == "") != (b[key] == ""):
+            bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
+            continue
+        if not d[key]: continue
+        v = float(b[key])
+        worst_same_tick = max(worst_same_tick, abs(float(d[key]) - v))
+        if k < moved:
+            worst_before = max(worst_before, abs(float(d[key]) - v))
+        else:
+            window = [float(r[key]) for r in direct[max(0, k - LATENCY_TICKS):k + LATENCY_TICKS + 1] if r[key]]
+            worst_excess[key] = max(worst_excess[key], min(window) - v, v - max(window))
+if worst_tool > 0.5: bad.append(f"tool rotation differs by {worst_tool:.3f} deg")
+if worst_before > EXACT_DEG: bad.append(f"before the arm moved the DPM's outputs differ by {worst_before:.4f} deg")
+for key, excess in worst_excess.items():
+    if excess > AFTER_MOTION_DEG:
+        bad.append(f"{key} leaves the direct run's {LATENCY_TICKS}-tick window by {excess:.2f} deg")
+print(f"csv: {len(bridge)} rows, the arm moves from t = {bridge[moved]['t_s'] if moved < len(bridge) else '-'} s; "
+      f"tool rotation within {worst_tool:.3f} deg; DPM outputs before that within {worst_before:.4f} deg, after it "
+      f"within the direct run's {LATENCY_TICKS}-tick window +{worst_excess['estimate_deg']:.2f} deg (estimate), "
+      f"+{worst_excess['prediction_last_deg']:.2f} deg (last prediction); same tick within {worst_same_tick:.2f} deg"
       + ("" if not bad else "; " + "; ".join(bad[:5])))
 sys.exit(1 if bad else 0)
 PY
