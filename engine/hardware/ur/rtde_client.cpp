@@ -201,6 +201,17 @@ RtdeClient::Receive RtdeClient::ReceiveData(double* values, double timeout_s) no
     RtdeReframer::Next next;
     while ((next = reframer_.Pop(p)) == RtdeReframer::Next::kPackage) {
       if (p.type == RtdePackageType::kDataPackage) {
+        // every package is checked, also one a newer package in the same read replaces
+        if (p.payload_size != expected) {
+          char detail[96];
+          std::snprintf(detail, sizeof(detail), "%zu bytes, the output recipe needs %zu", p.payload_size, expected);
+          Fail("data package of the wrong size", detail);
+          return Receive::kFailed;
+        }
+        if (offset == 1 && p.payload[0] != outputs_.id) {
+          Fail("data package for another recipe id", "");
+          return Receive::kFailed;
+        }
         latest = p;
         have = true;
       } else if (p.type == RtdePackageType::kTextMessage) {
@@ -212,16 +223,6 @@ RtdeClient::Receive RtdeClient::ReceiveData(double* values, double timeout_s) no
       return Receive::kFailed;
     }
     if (have) {
-      if (latest.payload_size != expected) {
-        char detail[96];
-        std::snprintf(detail, sizeof(detail), "%zu bytes, the output recipe needs %zu", latest.payload_size, expected);
-        Fail("data package of the wrong size", detail);
-        return Receive::kFailed;
-      }
-      if (offset == 1 && latest.payload[0] != outputs_.id) {
-        Fail("data package for another recipe id", "");
-        return Receive::kFailed;
-      }
       RtdeReader r(latest.payload + offset, latest.payload_size - offset);
       for (std::size_t i = 0; i < outputs_.types.size(); ++i) r.Value(outputs_.types[i], values + 6 * i);
       return Receive::kData;

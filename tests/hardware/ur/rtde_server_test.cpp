@@ -368,6 +368,29 @@ TEST(RtdeClientTest, NotFoundIsAClearError) {
   }
 }
 
+TEST(RtdeClientTest, AMalformedPackageFailsEvenWhenANewerOneFollowsInTheSameRead) {
+  RtdeServerConfig c;
+  c.port = 0;
+  c.log = [](const std::string&) {};
+  RtdeServer server(c);
+  server.Start();
+  RtdeClient client([](const char*) {});
+  client.Connect("127.0.0.1", server.port(), 2.0);
+  client.SetupOutputs({"timestamp"}, 125);
+  client.Start();
+  RtdeOutputSnapshot snapshot;
+  snapshot.arm.timestamp = 42.0;
+  server.Publish(snapshot);
+  double values[6] = {};
+  ASSERT_EQ(client.ReceiveData(values, 2.0), RtdeClient::Receive::kData) << client.error();
+  // a data package of 4 value bytes (recipe id 1), then a good one, both waiting when the client reads
+  server.SendRaw({0x00, 0x08, 0x55, 0x01, 0xDE, 0xAD, 0xBE, 0xEF});
+  server.Publish(snapshot);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(client.ReceiveData(values, 2.0), RtdeClient::Receive::kFailed);
+  EXPECT_NE(std::string(client.error()).find("data package of the wrong size"), std::string::npos) << client.error();
+}
+
 }  // namespace
 }  // namespace slip::hw
 
