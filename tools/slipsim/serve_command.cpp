@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "engine/core/config_error.h"
 #include "engine/hardware/fingertips/fingertip_stream_server.h"
@@ -100,6 +103,16 @@ void RunServe(const ServeOptions& o) {
   ur_config.secondary_port = Port(o.secondary_port, "secondary-port");
   ur_config.dashboard_port = Port(o.dashboard_port, "dashboard-port");
   ur_config.frequency_hz = robot.tick_rate_hz;
+  // a controller whose RTDE rate is the tick: a CB3 at 125 Hz, else an e-Series (500 Hz) at a divider
+  // (the client reckons the rate it gets from the controller's version)
+  const double e_series_divider = 500.0 / robot.tick_rate_hz;
+  if (std::abs(robot.tick_rate_hz - 125.0) > 1e-9) {
+    if (std::abs(e_series_divider - std::round(e_series_divider)) > 1e-9)
+      throw ConfigError(fmt::format("{}: control rate {} Hz: the served UR streams at a CB3's 125 Hz or at 500 Hz / n "
+                                    "(an e-Series), e.g. 100 Hz",
+                                    o.scene, robot.tick_rate_hz));
+    ur_config.version = hw::UrControllerVersion{5, 11, 8, 112059};
+  }
   ur_config.log = [](const std::string& line) { Note(line); };
   hw::UrSimServer ur(ur_config);
   ur.Start();
@@ -108,7 +121,9 @@ void RunServe(const ServeOptions& o) {
   urcap_config.port = Port(o.urcap_port, "urcap-port");
   hw::RobotiqUrcapServer urcap(bank, urcap_config);
   hw::RobotiqModbusServer modbus(bank);
-  hw::FingertipStreamServer fingertips;
+  hw::FingertipStreamServerConfig fingertip_config;
+  fingertip_config.frame_period_ms = static_cast<int>(std::lround(1000.0 / robot.rig.tactile.frame_rate_hz));
+  hw::FingertipStreamServer fingertips(fingertip_config);
   // machine-readable: one "name value" per line, then "ready"
   std::printf("rtde_port %d\nprimary_port %d\nsecondary_port %d\ndashboard_port %d\nurcap_port %d\n", ur.rtde_port(),
               ur.primary_port(), ur.secondary_port(), ur.dashboard_port(), urcap.port());
@@ -130,10 +145,21 @@ void RunServe(const ServeOptions& o) {
   bool connected = false;
   auto deadline = Clock::now();
   std::uint64_t inputs_at_publish = 0;  // input packages counted just before the latest publish
+  std::size_t open_frames_sent = 0;     // of the episode cell's open-gripper frames, before it takes over
   auto publish = [&] {
     inputs_at_publish = ur.counters().rtde_inputs_received;
     bank.SetStatus(cell->gripper_status());
-    if (cell->tactile_fresh() && !Due(o.tactile_stall_at, cell->time())) fingertips.Publish(cell->tactile_frame());
+    if (cell->tactile_fresh() && !Due(o.tactile_stall_at, cell->time())) {
+      // while a lock-stepped client captures its open-gripper baseline, it streams the frames the
+      // episode's cell took its own baseline from (then that cell's last one), so both baselines
+      // and the episode's first frame are the ones `slipsim run` has
+      const std::vector<TactileFrame>* open = fresh && streaming ? &fresh->robot().baseline_frames() : nullptr;
+      if (open && !open->empty()) {
+        if (fingertips.Publish((*open)[std::min(open_frames_sent, open->size() - 1)])) ++open_frames_sent;
+      } else {
+        fingertips.Publish(cell->tactile_frame());
+      }
+    }
     ur.PublishState(cell->ArmState(0));
   };
   bool published_first = false;
