@@ -16,8 +16,11 @@ add_library(slip_dpm_learning
   dpm_analysis.cpp
   dpm_collect.cpp
   dpm_dataset_file.cpp
+  dpm_dataset_index.cpp
+  dpm_dataset_reader.cpp
   dpm_demonstration.cpp
   dpm_samples.cpp
+  dpm_window_set.cpp
 )
 target_link_libraries(slip_dpm_learning PUBLIC slip_dpm slip_core Eigen3::Eigen slip_options
   PRIVATE slip_scenario slip_hdf5 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)

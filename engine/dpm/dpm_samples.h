@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/dpm/dpm_dataset_file.h"
+#include "engine/dpm/dpm_dataset_index.h"
 #include "engine/dpm/dpm_model.h"
 
 namespace slip {
@@ -36,15 +37,24 @@ struct DpmSplit {
 
 /// Every window of every demonstration: t from kDpmWindow - 1 to frames - kDpmHorizon (inclusive).
 std::vector<DpmSample> DpmAllWindows(const DpmDataset& dataset);
+/// How many windows DpmAllWindows would list, from the index alone.
+int64_t DpmCountWindows(const DpmDatasetIndex& index);
 
 /// Drops examples outside [min_angle, max_angle) by v[0] (the label at t) and keeps at most
-/// cap_per_bin per bin, chosen with `seed`. The result is sorted by (demo, t).
+/// cap_per_bin per bin, chosen with `seed` (each full bin shuffled with one generator, bins in ascending
+/// order, its first cap_per_bin kept). The result is sorted by (demo, t).
 std::vector<DpmSample> DpmBalance(const DpmDataset& dataset, const std::vector<DpmSample>& samples,
                                   const DpmBalanceConfig& config, uint64_t seed);
+/// The same for every window of the index (= DpmBalance of DpmAllWindows) without listing the windows:
+/// memory is 4 bytes per window of the largest bin, not 8 bytes per window.
+std::vector<DpmSample> DpmBalanceAllWindows(const DpmDatasetIndex& index, const DpmBalanceConfig& config,
+                                            uint64_t seed);
 
 /// Assigns whole demonstrations to train / validation / test (seeded shuffle per object, so each
 /// split holds both objects in proportion), then the examples follow their demonstration.
 DpmSplit DpmSplitByDemo(const DpmDataset& dataset, const std::vector<DpmSample>& samples,
+                        const DpmSplitConfig& config, uint64_t seed);
+DpmSplit DpmSplitByDemo(const DpmDatasetIndex& index, const std::vector<DpmSample>& samples,
                         const DpmSplitConfig& config, uint64_t seed);
 
 /// Per-frame features (DpmFrameFeatures against each demo's baseline), computed once per dataset.
@@ -61,6 +71,9 @@ class DpmFeatureTable {
 DpmNormalization DpmComputeNormalization(const DpmDataset& dataset, const DpmFeatureTable& features,
                                          const std::vector<DpmSample>& train);
 
+/// One frame's features normalized: out[f] = (features[f] - mean[f]) / scale[f].
+void DpmNormalizeFrame(const float* features, const DpmNormalization& n, float* out);
+
 /// The normalized input of one example, frame-major: out[t * kDpmFeatures + f], kDpmWindow frames.
 void DpmWindowInput(const DpmFeatureTable& features, const DpmSample& sample, const DpmNormalization& n, float* out);
 
@@ -69,7 +82,7 @@ void DpmWindowTargets(const DpmDataset& dataset, const DpmSample& sample, bool t
 
 /// The examples of a dataset as training and analysis both build them (same seeds -> same split).
 struct DpmPreparedData {
-  int windows = 0;                 // every valid window before balancing
+  int64_t windows = 0;             // every valid window before balancing
   std::vector<DpmSample> balanced; // after balancing
   DpmSplit split;
 };
@@ -80,6 +93,8 @@ struct DpmDataConfig {
   uint64_t seed = 1;               // balancing and split
 };
 
+/// From the index alone (a file's DpmDatasetReader); the dataset overload gives the same result.
+DpmPreparedData PrepareDpmData(const DpmDatasetIndex& index, const DpmDataConfig& config);
 DpmPreparedData PrepareDpmData(const DpmDataset& dataset, const DpmDataConfig& config);
 
 }  // namespace slip

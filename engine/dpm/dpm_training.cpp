@@ -16,17 +16,15 @@ namespace slip {
 namespace {
 
 // inputs [N, T, F] and normalized label targets [N, H] of a list of examples
-void BuildTensors(const DpmDataset& ds, const DpmFeatureTable& features, const std::vector<DpmSample>& samples,
-                  const DpmNormalization& n, torch::Tensor& x, torch::Tensor& y) {
-  const int64_t count = static_cast<int64_t>(samples.size());
+void BuildTensors(const DpmWindowSet& set, const DpmNormalization& n, torch::Tensor& x, torch::Tensor& y) {
+  const int64_t count = static_cast<int64_t>(set.size());
   x = torch::empty({count, kDpmWindow, kDpmFeatures}, torch::kFloat32);
   y = torch::empty({count, kDpmHorizon}, torch::kFloat32);
   float* xp = x.data_ptr<float>();
   float* yp = y.data_ptr<float>();
-  double targets[kDpmHorizon];
   for (int64_t i = 0; i < count; ++i) {
-    DpmWindowInput(features, samples[i], n, xp + i * kDpmWindow * kDpmFeatures);
-    DpmWindowTargets(ds, samples[i], false, targets);
+    DpmWindowInput(set, static_cast<size_t>(i), n, xp + i * kDpmWindow * kDpmFeatures);
+    const double* targets = set.Labels(static_cast<size_t>(i));
     for (int k = 0; k < kDpmHorizon; ++k)
       yp[i * kDpmHorizon + k] = static_cast<float>((targets[k] - n.target_mean) / n.target_scale);
   }
@@ -46,36 +44,33 @@ double Loss(DpmNet& net, const torch::Tensor& x, const torch::Tensor& y) {
 
 }  // namespace
 
-double DpmEvaluateLoss(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
-                       const std::vector<DpmSample>& samples, double* rmse) {
+double DpmEvaluateLoss(const DpmModel& model, const DpmWindowSet& windows, double* rmse) {
   DpmForward forward(model, 1);
   Eigen::MatrixXf window(kDpmFeatures, kDpmWindow);
   std::array<double, kDpmHorizon> pred{};
-  double targets[kDpmHorizon];
   double sum = 0.0;
-  for (const DpmSample& s : samples) {
-    DpmWindowInput(features, s, model.normalization, window.data());
+  for (size_t w = 0; w < windows.size(); ++w) {
+    DpmWindowInput(windows, w, model.normalization, window.data());
     forward.RunTrunk(window);
     forward.Deterministic(pred);
-    DpmWindowTargets(dataset, s, false, targets);
+    const double* targets = windows.Labels(w);
     for (int k = 0; k < kDpmHorizon; ++k) sum += (pred[k] - targets[k]) * (pred[k] - targets[k]);
   }
-  const double n = std::max<double>(1.0, static_cast<double>(samples.size()) * kDpmHorizon);
+  const double n = std::max<double>(1.0, static_cast<double>(windows.size()) * kDpmHorizon);
   if (rmse) *rmse = std::sqrt(sum / n);
   return sum / n / (model.normalization.target_scale * model.normalization.target_scale);
 }
 
-double DpmFitIntervalScale(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
-                           const std::vector<DpmSample>& samples, int passes, uint64_t seed, double* raw_coverage) {
+double DpmFitIntervalScale(const DpmModel& model, const DpmWindowSet& windows, int passes, uint64_t seed,
+                           double* raw_coverage) {
   DpmForward forward(model, passes);
   Eigen::MatrixXf window(kDpmFeatures, kDpmWindow);
   DpmBelief b;
-  double label[kDpmHorizon];
   std::vector<double> ratio;
-  ratio.reserve(samples.size() * kDpmHorizon);
-  for (size_t w = 0; w < samples.size(); ++w) {
-    DpmWindowInput(features, samples[w], model.normalization, window.data());
-    DpmWindowTargets(dataset, samples[w], false, label);
+  ratio.reserve(windows.size() * kDpmHorizon);
+  for (size_t w = 0; w < windows.size(); ++w) {
+    DpmWindowInput(windows, w, model.normalization, window.data());
+    const double* label = windows.Labels(w);
     forward.RunTrunk(window);
     forward.MonteCarlo(passes, seed + w, b, 1.0);
     for (int k = 0; k < kDpmHorizon; ++k) {
@@ -95,29 +90,38 @@ double DpmFitIntervalScale(const DpmModel& model, const DpmDataset& dataset, con
   return ratio[q];
 }
 
-DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
-                        const std::function<void(const DpmEpochReport&, int, int)>& progress) {
+DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c, const DpmTrainProgress& progress) {
+  DpmInMemorySource source(dataset);
+  return TrainDpm(source, c, progress);
+}
+
+DpmTrainResult TrainDpm(DpmDemoSource& source, const DpmTrainConfig& c, const DpmTrainProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   torch::set_num_threads(c.threads > 0 ? c.threads : std::max(1u, std::thread::hardware_concurrency()));
   torch::manual_seed(c.seed);
 
-  // 1. examples, split by demonstration, normalization from the training split
+  // 1. examples from the index, split by demonstration; their windows read in one pass over the demos;
+  // normalization from the training split
+  const DpmDatasetIndex& index = source.index();
   DpmTrainResult result;
-  result.data = PrepareDpmData(dataset, c.data);
+  result.data = PrepareDpmData(index, c.data);
   const DpmSplit& split = result.data.split;
   if (split.train.empty() || split.validation.empty())
     throw ConfigError(fmt::format("dataset: {} training and {} validation examples after balancing and split; "
                                   "collect more demonstrations",
                                   split.train.size(), split.validation.size()));
-  const DpmFeatureTable features(dataset);
+  std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&split.train, &split.validation});
   DpmModel& model = result.model;
   model.architecture = c.architecture;
-  model.frame_rate_hz = dataset.frame_rate_hz;
-  model.normalization = DpmComputeNormalization(dataset, features, split.train);
+  model.frame_rate_hz = index.frame_rate_hz;
+  model.normalization = DpmComputeNormalization(sets[0]);
   torch::Tensor xt, yt, xv, yv;
-  BuildTensors(dataset, features, split.train, model.normalization, xt, yt);
-  BuildTensors(dataset, features, split.validation, model.normalization, xv, yv);
+  BuildTensors(sets[0], model.normalization, xt, yt);
+  BuildTensors(sets[1], model.normalization, xv, yv);
+  sets[0] = DpmWindowSet{};   // the tensors hold the training examples from here on
+  const DpmWindowSet& validation = sets[1];
+  result.data_seconds = elapsed();
 
   // 2. Adam on minibatches, early stopping on the validation loss
   DpmNet net(c.architecture);
@@ -128,6 +132,7 @@ DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
   std::vector<torch::Tensor> best_params;
   int since_best = 0;
   for (int epoch = 1; epoch <= c.max_epochs; ++epoch) {
+    const double epoch_start = elapsed();
     net->train();
     const torch::Tensor order = torch::randperm(n, torch::kLong);
     DpmEpochReport rep;
@@ -149,6 +154,7 @@ DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
     rep.validation_rmse = std::sqrt(rep.validation_loss) * model.normalization.target_scale;
     rep.best = rep.validation_loss < best;
     rep.seconds = elapsed();
+    rep.epoch_seconds = rep.seconds - epoch_start;
     if (rep.best) {
       best = rep.validation_loss;
       result.best_epoch = epoch;
@@ -173,8 +179,10 @@ DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
   ExportDpmWeights(net, model);
   double raw_coverage = 0.0;
   model.interval_scale =
-      DpmFitIntervalScale(model, dataset, features, split.validation, c.calibration_passes, c.seed, &raw_coverage);
+      DpmFitIntervalScale(model, validation, c.calibration_passes, c.seed, &raw_coverage);
   const DpmEpochReport& b = result.epochs[result.best_epoch - 1];
+  double epoch_sum = 0.0;
+  for (const DpmEpochReport& e : result.epochs) epoch_sum += e.epoch_seconds;
   nlohmann::json training{{"data_seed", c.data.seed},
                           {"train_share", c.data.split.train},
                           {"validation_share", c.data.split.validation},
@@ -183,8 +191,8 @@ DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
                             {"max_angle_rad", c.data.balance.max_angle},
                             {"bin_width_rad", c.data.balance.bin_width},
                             {"cap_per_bin", c.data.balance.cap_per_bin}}},
-                          {"dataset_demos", dataset.demos.size()},
-                          {"dataset_collect_seed", dataset.collect_seed},
+                          {"dataset_demos", index.demos.size()},
+                          {"dataset_collect_seed", index.collect_seed},
                           {"windows", result.data.windows},
                           {"balanced", result.data.balanced.size()},
                           {"train_examples", split.train.size()},
@@ -202,6 +210,8 @@ DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& c,
                           {"best_validation_rmse_rad", b.validation_rmse},
                           {"interval_scale", model.interval_scale},
                           {"validation_coverage95_raw", raw_coverage},
+                          {"data_seconds", result.data_seconds},
+                          {"seconds_per_epoch", epoch_sum / static_cast<double>(result.epochs.size())},
                           {"seconds", elapsed()}};
   model.metadata_json = nlohmann::json{{"training", training}}.dump();
   model.metadata_json = DpmModelMetadata(model);

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "engine/dpm/dpm_model.h"
+#include "engine/dpm/dpm_dataset_index.h"
 #include "engine/dpm/dpm_samples.h"
+#include "engine/dpm/dpm_window_set.h"
 
 namespace slip {
 
@@ -33,6 +35,7 @@ struct DpmEpochReport {
   double validation_rmse = 0.0;    // [rad] over all 20 steps
   bool best = false;
   double seconds = 0.0;            // since training started [s]
+  double epoch_seconds = 0.0;      // this epoch's own time (batches and validation) [s]
 };
 
 struct DpmTrainResult {
@@ -40,22 +43,26 @@ struct DpmTrainResult {
   std::vector<DpmEpochReport> epochs;
   int best_epoch = 0;
   DpmPreparedData data;
+  double data_seconds = 0.0;       // selecting the examples and reading their windows [s]
 };
 
-/// `progress(report, batch, batches)`: called after each batch (report = the epoch so far) and after
+using DpmTrainProgress = std::function<void(const DpmEpochReport&, int, int)>;
+
+/// Trains from a source (a file's DpmDatasetReader streams it): the examples are chosen from the index,
+/// then only their windows are read (DpmGatherWindows), so memory follows the example count, not the
+/// file. `progress(report, batch, batches)`: called after each batch (report = the epoch so far) and after
 /// each epoch (batch == batches). Throws ConfigError when the dataset has no training or validation example.
-DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& config,
-                        const std::function<void(const DpmEpochReport&, int, int)>& progress = {});
+DpmTrainResult TrainDpm(DpmDemoSource& source, const DpmTrainConfig& config, const DpmTrainProgress& progress = {});
+/// The same for a dataset in memory (bit for bit the same result as its file through the reader).
+DpmTrainResult TrainDpm(const DpmDataset& dataset, const DpmTrainConfig& config, const DpmTrainProgress& progress = {});
 
 /// The factor that widens the raw MC 95 % intervals about their mean so that 95 % of the label angles
-/// of `samples` (all steps) fall inside (split-conformal calibration on the validation split).
+/// of `windows` (all steps) fall inside (split-conformal calibration on the validation split).
 /// `raw_coverage` (optional): the share inside the raw intervals.
-double DpmFitIntervalScale(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
-                           const std::vector<DpmSample>& samples, int passes, uint64_t seed,
+double DpmFitIntervalScale(const DpmModel& model, const DpmWindowSet& windows, int passes, uint64_t seed,
                            double* raw_coverage = nullptr);
 
-/// Mean squared error of `model` (dropout off) on `samples`, normalized units, and RMSE [rad].
-double DpmEvaluateLoss(const DpmModel& model, const DpmDataset& dataset, const DpmFeatureTable& features,
-                       const std::vector<DpmSample>& samples, double* rmse = nullptr);
+/// Mean squared error of `model` (dropout off) on `windows`, normalized units, and RMSE [rad].
+double DpmEvaluateLoss(const DpmModel& model, const DpmWindowSet& windows, double* rmse = nullptr);
 
 }  // namespace slip

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <random>
 #include <set>
 
 #include "tests/dpm/dpm_test_data.h"
@@ -12,6 +13,45 @@ namespace slip {
 namespace {
 
 using testing::RampDemo;
+
+// The balancing as it was written before the streaming reader: every candidate listed in its bin, each full
+// bin shuffled and cut. DpmBalance and DpmBalanceAllWindows must choose exactly these examples.
+std::vector<DpmSample> ListedBalance(const DpmDataset& dataset, const std::vector<DpmSample>& samples,
+                                     const DpmBalanceConfig& c, uint64_t seed) {
+  std::map<int, std::vector<DpmSample>> bins;
+  for (const DpmSample& s : samples) {
+    const double a = dataset.demos[s.demo].label_angle[s.t];
+    if (!(a >= c.min_angle && a < c.max_angle)) continue;
+    bins[static_cast<int>(std::floor(a / c.bin_width))].push_back(s);
+  }
+  std::mt19937_64 rng(seed);
+  std::vector<DpmSample> out;
+  for (auto& [bin, list] : bins) {
+    if (static_cast<int>(list.size()) > c.cap_per_bin) {
+      std::shuffle(list.begin(), list.end(), rng);
+      list.resize(c.cap_per_bin);
+    }
+    out.insert(out.end(), list.begin(), list.end());
+  }
+  std::sort(out.begin(), out.end(), [](const DpmSample& a, const DpmSample& b) {
+    return a.demo != b.demo ? a.demo < b.demo : a.t < b.t;
+  });
+  return out;
+}
+
+// demos of two objects whose labels crowd some bins far past the cap (ramps, plateaus, noise)
+DpmDataset CrowdedDataset(int demos) {
+  DpmDataset ds;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < demos; ++i) {
+    const double from = 0.1 + 0.5 * u(rng), to = from + 2.8 * u(rng);
+    DpmDemonstration d = RampDemo(i % 2 ? "b" : "a", 60 + static_cast<int>(300 * u(rng)), from, to, i);
+    for (int t = 0; t < d.frames() / 3; ++t) d.label_angle[t] = 0.4 + 0.001 * u(rng);  // a plateau in one bin
+    ds.demos.push_back(std::move(d));
+  }
+  return ds;
+}
 
 TEST(DpmSamples, WindowsStayInsideEachDemonstration) {
   DpmDataset ds;
@@ -78,6 +118,47 @@ TEST(DpmSamples, BalancingCapsBinsAndDropsLowAngles) {
   // seeded: same seed same choice, another seed another choice
   EXPECT_EQ(DpmBalance(ds, all, c, 7), kept);
   EXPECT_NE(DpmBalance(ds, all, c, 8), kept);
+}
+
+TEST(DpmSamples, BalancingChoosesWhatTheListedBalancingChose) {
+  const DpmDataset ds = CrowdedDataset(60);
+  const DpmDatasetIndex index = DpmIndexOf(ds);
+  const auto all = DpmAllWindows(ds);
+  EXPECT_EQ(DpmCountWindows(index), static_cast<int64_t>(all.size()));
+  for (const int cap : {200, 20, 1}) {
+    for (const uint64_t seed : {1u, 2u, 99u}) {
+      DpmBalanceConfig c;
+      c.cap_per_bin = cap;
+      const auto reference = ListedBalance(ds, all, c, seed);
+      ASSERT_LT(reference.size(), all.size()) << "no bin was capped";
+      EXPECT_EQ(DpmBalance(ds, all, c, seed), reference) << cap << " " << seed;
+      EXPECT_EQ(DpmBalanceAllWindows(index, c, seed), reference) << cap << " " << seed;
+    }
+  }
+  // a list in another order (candidates enter the bins in list order)
+  std::vector<DpmSample> reversed(all.rbegin(), all.rend());
+  DpmBalanceConfig c;
+  c.cap_per_bin = 30;
+  EXPECT_EQ(DpmBalance(ds, reversed, c, 5), ListedBalance(ds, reversed, c, 5));
+}
+
+TEST(DpmSamples, PreparedDataFromTheIndexEqualsTheDatasets) {
+  const DpmDataset ds = CrowdedDataset(40);
+  DpmDataConfig c;
+  c.balance.cap_per_bin = 25;
+  c.seed = 3;
+  const DpmPreparedData a = PrepareDpmData(ds, c), b = PrepareDpmData(DpmIndexOf(ds), c);
+  EXPECT_EQ(a.windows, static_cast<int64_t>(DpmAllWindows(ds).size()));
+  EXPECT_EQ(a.windows, b.windows);
+  EXPECT_EQ(a.balanced, b.balanced);
+  EXPECT_EQ(a.split.train_demos, b.split.train_demos);
+  EXPECT_EQ(a.split.validation_demos, b.split.validation_demos);
+  EXPECT_EQ(a.split.train, b.split.train);
+  EXPECT_EQ(a.split.validation, b.split.validation);
+  EXPECT_EQ(a.split.test, b.split.test);
+  const DpmSplit listed = DpmSplitByDemo(ds, ListedBalance(ds, DpmAllWindows(ds), c.balance, c.seed), c.split,
+                                         c.seed ^ 0x5bd1e995ULL);
+  EXPECT_EQ(listed.train, b.split.train);
 }
 
 TEST(DpmSamples, SplitByDemonstrationIsDisjointAndProportional) {

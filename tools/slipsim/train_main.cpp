@@ -4,13 +4,14 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "engine/core/config_error.h"
-#include "engine/dpm/dpm_dataset_file.h"
+#include "engine/dpm/dpm_dataset_reader.h"
 #include "engine/dpm/dpm_model_archive.h"
 #include "engine/dpm/dpm_training.h"
 #include "engine/dpm/dpm_weight_file.h"
@@ -24,10 +25,18 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
+// this process's peak resident set so far [bytes]
+double PeakRssBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux reports KiB
+}
+
 void RunTrain(const TrainOptions& o) {
-  const DpmDataset dataset = ReadDpmDataset(o.data);
+  // streams the file: the index in memory, each demo read once for the windows it holds
+  DpmDatasetReader reader(o.data);
   ProgressLine bar(!o.quiet);
-  const DpmTrainResult r = TrainDpm(dataset, o.config, [&](const DpmEpochReport& e, int batch, int batches) {
+  const DpmTrainResult r = TrainDpm(reader, o.config, [&](const DpmEpochReport& e, int batch, int batches) {
     const std::string val = batch == batches ? fmt::format("val {:.4f} ({:.1f} deg rmse){}", e.validation_loss,
                                                            e.validation_rmse * kRadToDeg, e.best ? " *" : "")
                                              : std::string();
@@ -39,11 +48,18 @@ void RunTrain(const TrainOptions& o) {
   const std::string weights = DpmWeightFilePath(o.out);
   const DpmEpochReport& best = r.epochs[r.best_epoch - 1];
   const DpmSplit& s = r.data.split;
+  double epoch_sum = 0.0;
+  for (const DpmEpochReport& e : r.epochs) epoch_sum += e.epoch_seconds;
+  const double per_epoch = epoch_sum / static_cast<double>(r.epochs.size());
+  const double peak_rss = PeakRssBytes();
   if (o.json) {
     nlohmann::json j = nlohmann::json::parse(r.model.metadata_json);
     j.erase("normalization");
     j["out"] = o.out;
     j["weights"] = weights;
+    j["peak_rss_bytes"] = peak_rss;
+    j["seconds_per_epoch"] = per_epoch;
+    j["data_seconds"] = r.data_seconds;
     std::cout << j.dump(1) << "\n";
   } else {
     fmt::print("{} windows -> {} balanced: {} train / {} validation / {} test examples from {} / {} / {} demos\n",
@@ -52,6 +68,8 @@ void RunTrain(const TrainOptions& o) {
     fmt::print("best epoch {} of {}: validation loss {:.4f} (rmse {:.2f} deg over 20 steps), {:.1f} s -> {} and {}\n",
                r.best_epoch, r.epochs.size(), best.validation_loss, best.validation_rmse * kRadToDeg,
                r.epochs.back().seconds, o.out, weights);
+    fmt::print("{} demos streamed from {}: examples read in {:.1f} s, {:.1f} s per epoch, peak memory {:.0f} MiB\n",
+               reader.index().demos.size(), o.data, r.data_seconds, per_epoch, peak_rss / (1024.0 * 1024.0));
   }
 }
 

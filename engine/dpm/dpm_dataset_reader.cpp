@@ -1,0 +1,206 @@
+#include "engine/dpm/dpm_dataset_reader.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fmt/format.h>
+
+#include "engine/core/config_error.h"
+
+namespace slip {
+namespace {
+
+constexpr const char* kFormat = "slipsim-dpm-dataset";
+
+[[noreturn]] void Fail(const std::string& where, const std::string& problem) {
+  throw ConfigError(where + ": " + problem);
+}
+
+// an HDF5 identifier closed at scope exit
+class Hid {
+ public:
+  Hid(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Hid() {
+    if (id_ >= 0) close_(id_);
+  }
+  Hid(const Hid&) = delete;
+  Hid& operator=(const Hid&) = delete;
+  operator hid_t() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+// HDF5 prints its error stack to stderr unless told not to; every failure here is one ConfigError line
+class QuietHdf5 {
+ public:
+  QuietHdf5() {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+  QuietHdf5(const QuietHdf5&) = delete;
+  QuietHdf5& operator=(const QuietHdf5&) = delete;
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+template <typename T>
+T NumberAttr(hid_t obj, const char* name, hid_t mem_type, const std::string& where) {
+  if (H5Aexists(obj, name) <= 0) Fail(where, std::string("missing attribute ") + name);
+  Hid attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  T v{};
+  if (!attr.ok() || H5Aread(attr, mem_type, &v) < 0) Fail(where, std::string("unreadable attribute ") + name);
+  return v;
+}
+
+std::string StringAttr(hid_t obj, const char* name, const std::string& where) {
+  if (H5Aexists(obj, name) <= 0) Fail(where, std::string("missing attribute ") + name);
+  Hid attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  if (!attr.ok()) Fail(where, std::string("unreadable attribute ") + name);
+  Hid type(H5Aget_type(attr), H5Tclose);
+  if (!type.ok() || H5Tget_class(type) != H5T_STRING) Fail(where, std::string("attribute ") + name + " is not a string");
+  if (H5Tis_variable_str(type) > 0) {
+    Hid mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem, H5T_VARIABLE);
+    char* s = nullptr;
+    if (H5Aread(attr, mem, &s) < 0) Fail(where, std::string("unreadable attribute ") + name);
+    std::string out(s ? s : "");
+    H5free_memory(s);
+    return out;
+  }
+  std::string out(H5Tget_size(type), '\0');
+  if (H5Aread(attr, type, out.data()) < 0) Fail(where, std::string("unreadable attribute ") + name);
+  out.resize(std::min(out.size(), out.find('\0')));
+  return out;
+}
+
+// the rows of a dataset of `rank` dims (rank 2: the column count must be `columns`)
+hsize_t Rows(hid_t group, const char* name, int rank, hsize_t columns, const std::string& where) {
+  if (H5Lexists(group, name, H5P_DEFAULT) <= 0) Fail(where, std::string("missing dataset ") + name);
+  Hid set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+  if (!set.ok()) Fail(where, std::string(name) + ": unreadable");
+  Hid space(H5Dget_space(set), H5Sclose);
+  if (!space.ok() || H5Sget_simple_extent_ndims(space) != rank) Fail(where, std::string(name) + ": wrong rank");
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  if (rank == 2 && dims[1] != columns) Fail(where, fmt::format("{}: {} columns, expected {}", name, dims[1], columns));
+  return dims[0];
+}
+
+// reads the whole dataset `name` (`values` elements) into `out`
+void ReadInto(hid_t group, const char* name, hid_t mem_type, size_t values, void* out, const std::string& where) {
+  if (values == 0) return;
+  Hid set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+  if (!set.ok() || H5Dread(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
+    Fail(where, std::string(name) + ": unreadable (truncated file?)");
+}
+
+std::string DemoName(int64_t k) { return fmt::format("{:04d}", k); }
+
+}  // namespace
+
+struct DpmDatasetReader::File {
+  hid_t file = -1;
+  hid_t demos = -1;
+  ~File() {
+    if (demos >= 0) H5Gclose(demos);
+    if (file >= 0) H5Fclose(file);
+  }
+};
+
+DpmDatasetReader::DpmDatasetReader(const std::string& path) : path_(path), file_(std::make_unique<File>()) {
+  QuietHdf5 quiet;
+  if (FILE* f = std::fopen(path.c_str(), "rb")) {
+    std::fclose(f);
+  } else {
+    Fail(path, "cannot open the dataset file");
+  }
+  if (H5Fis_hdf5(path.c_str()) <= 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
+  file_->file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file_->file < 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
+  const hid_t file = file_->file;
+  if (H5Aexists(file, "format") <= 0 || StringAttr(file, "format", path) != kFormat)
+    Fail(path, std::string("not a slipsim DPM dataset (attribute format != ") + kFormat + ")");
+  const int64_t version = NumberAttr<int64_t>(file, "format_version", H5T_NATIVE_INT64, path);
+  if (version != kDpmDatasetFormatVersion)
+    Fail(path, fmt::format("dataset format version {}, this slipsim reads {}", version, kDpmDatasetFormatVersion));
+  index_.frame_rate_hz = NumberAttr<double>(file, "frame_rate_hz", H5T_NATIVE_DOUBLE, path);
+  index_.collect_seed = NumberAttr<uint64_t>(file, "collect_seed", H5T_NATIVE_UINT64, path);
+  const int64_t count = NumberAttr<int64_t>(file, "demos", H5T_NATIVE_INT64, path);
+  if (count < 0) Fail(path, fmt::format("attribute demos = {}", count));
+  if (H5Lexists(file, "demos", H5P_DEFAULT) <= 0) Fail(path, "missing group demos");
+  file_->demos = H5Gopen2(file, "demos", H5P_DEFAULT);
+  if (file_->demos < 0) Fail(path, "unreadable group demos");
+  index_.demos.resize(static_cast<size_t>(count));
+  for (int64_t k = 0; k < count; ++k) {
+    const std::string name = DemoName(k);
+    const std::string where = path + ": demos/" + name;
+    if (H5Lexists(file_->demos, name.c_str(), H5P_DEFAULT) <= 0) Fail(path, "missing group demos/" + name);
+    Hid g(H5Gopen2(file_->demos, name.c_str(), H5P_DEFAULT), H5Gclose);
+    if (!g.ok()) Fail(where, "unreadable group");
+    DpmDemoIndex& d = index_.demos[static_cast<size_t>(k)];
+    d.object = StringAttr(g, "object", where);
+    const hsize_t n = Rows(g, "static_frames", 2, kFrameTaxels, where);
+    if (Rows(g, "dynamic_frames", 2, kTactilePads, where) != n || Rows(g, "label_angle", 1, 0, where) != n ||
+        Rows(g, "true_angle", 1, 0, where) != n || Rows(g, "time", 1, 0, where) != n)
+      Fail(where, "static_frames, dynamic_frames, label_angle, true_angle and time differ in length");
+    const hsize_t n_base = Rows(g, "baseline", 1, 0, where);
+    if (n_base != kFrameTaxels) Fail(where, fmt::format("baseline has {} values, expected {}", n_base, kFrameTaxels));
+    d.label_angle.resize(n);
+    ReadInto(g, "label_angle", H5T_NATIVE_DOUBLE, n, d.label_angle.data(), where);
+  }
+}
+
+DpmDatasetReader::~DpmDatasetReader() = default;
+
+const DpmDemonstration& DpmDatasetReader::Demo(int k) {
+  if (k < 0 || k >= static_cast<int>(index_.demos.size()))
+    Fail(path_, fmt::format("no demonstration {} (the file holds {})", k, index_.demos.size()));
+  QuietHdf5 quiet;
+  const std::string name = DemoName(k);
+  const std::string where = path_ + ": demos/" + name;
+  Hid g(H5Gopen2(file_->demos, name.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!g.ok()) Fail(where, "unreadable group");
+  DpmDemonstration& d = demo_;
+  d.object = index_.demos[static_cast<size_t>(k)].object;
+  d.opening_units = static_cast<int>(NumberAttr<int64_t>(g, "opening_units", H5T_NATIVE_INT64, where));
+  d.seed = NumberAttr<uint64_t>(g, "seed", H5T_NATIVE_UINT64, where);
+  d.grasp_offset = NumberAttr<double>(g, "grasp_offset_m", H5T_NATIVE_DOUBLE, where);
+  d.object_tilt = NumberAttr<double>(g, "object_tilt_rad", H5T_NATIVE_DOUBLE, where);
+  d.friction_scale = NumberAttr<double>(g, "friction_scale", H5T_NATIVE_DOUBLE, where);
+  d.baseline_spread = NumberAttr<double>(g, "baseline_spread_counts", H5T_NATIVE_DOUBLE, where);
+  d.time_to_180 = NumberAttr<double>(g, "time_to_180_s", H5T_NATIVE_DOUBLE, where);
+  // the shapes were checked when the index was read; the arrays of std::array are contiguous rows
+  const size_t n = static_cast<size_t>(index_.demos[static_cast<size_t>(k)].frames());
+  static_assert(sizeof(d.static_frames[0]) == kFrameTaxels * sizeof(uint16_t));
+  static_assert(sizeof(d.dynamic_frames[0]) == kTactilePads * sizeof(int16_t));
+  d.static_frames.resize(n);
+  d.dynamic_frames.resize(n);
+  d.label_angle.resize(n);
+  d.true_angle.resize(n);
+  d.time.resize(n);
+  ReadInto(g, "static_frames", H5T_NATIVE_UINT16, n * kFrameTaxels, d.static_frames.data(), where);
+  ReadInto(g, "dynamic_frames", H5T_NATIVE_INT16, n * kTactilePads, d.dynamic_frames.data(), where);
+  ReadInto(g, "label_angle", H5T_NATIVE_DOUBLE, n, d.label_angle.data(), where);
+  ReadInto(g, "true_angle", H5T_NATIVE_DOUBLE, n, d.true_angle.data(), where);
+  ReadInto(g, "time", H5T_NATIVE_DOUBLE, n, d.time.data(), where);
+  ReadInto(g, "baseline", H5T_NATIVE_UINT16, kFrameTaxels, d.baseline.data(), where);
+  return d;
+}
+
+DpmDataset DpmDatasetReader::ReadAll() {
+  DpmDataset ds;
+  ds.frame_rate_hz = index_.frame_rate_hz;
+  ds.collect_seed = index_.collect_seed;
+  ds.demos.reserve(index_.demos.size());
+  for (int k = 0; k < static_cast<int>(index_.demos.size()); ++k) ds.demos.push_back(Demo(k));
+  return ds;
+}
+
+}  // namespace slip
