@@ -122,7 +122,11 @@ DpmDatasetReader::DpmDatasetReader(const std::string& path) : path_(path), file_
     Fail(path, "cannot open the dataset file");
   }
   if (H5Fis_hdf5(path.c_str()) <= 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
-  file_->file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  // a closed demo's metadata leaves the cache: decoded object headers cost ~36 kB a demo in memory, so
+  // HDF5's cache (bounded by the size of their file images) would otherwise hold hundreds of MB
+  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_evict_on_close(fapl, true);
+  file_->file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
   if (file_->file < 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
   const hid_t file = file_->file;
   if (H5Aexists(file, "format") <= 0 || StringAttr(file, "format", path) != kFormat)
