@@ -122,10 +122,20 @@ DpmDatasetReader::DpmDatasetReader(const std::string& path) : path_(path), file_
     Fail(path, "cannot open the dataset file");
   }
   if (H5Fis_hdf5(path.c_str()) <= 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
-  // a closed demo's metadata leaves the cache: decoded object headers cost ~36 kB a demo in memory, so
-  // HDF5's cache (bounded by the size of their file images) would otherwise hold hundreds of MB
+  // a small, fixed metadata cache: each demo is visited once, and HDF5's default cache (up to 32 MB of
+  // header images, ~36 kB a demo once decoded) held 290 MB after reading 8,000 demos
   Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  H5Pset_evict_on_close(fapl, true);
+  H5AC_cache_config_t mdc{};
+  mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  H5Pget_mdc_config(fapl, &mdc);
+  mdc.set_initial_size = true;
+  mdc.initial_size = 1 << 20;
+  mdc.min_size = 1 << 20;
+  mdc.max_size = 2 << 20;
+  mdc.incr_mode = H5C_incr__off;
+  mdc.flash_incr_mode = H5C_flash_incr__off;
+  mdc.decr_mode = H5C_decr__off;
+  H5Pset_mdc_config(fapl, &mdc);
   file_->file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
   if (file_->file < 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
   const hid_t file = file_->file;
