@@ -11,10 +11,10 @@ slip_add_test(slip_dpm_alloc_tests unit
   SOURCES dpm_predictor_alloc_test.cpp
   LIBS slip_dpm_training)
 # Streaming training's memory: peak RSS of slipsim_train on 2,000 and 8,000 synthetic demos must not grow
-# with the demo count (a whole load would add ~330 MiB; the script's header says what it allows)
+# with the demo count (a whole load would add ~320 MiB; the script's header says what it allows); ~25 s
 add_executable(slip_dpm_synthetic_dataset dpm_synthetic_dataset.cpp)
 target_link_libraries(slip_dpm_synthetic_dataset PRIVATE slip_dpm_learning slip_core slip_options)
 add_test(NAME slip_dpm_stream_memory
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dpm_stream_memory_test.sh $<TARGET_FILE:slip_dpm_synthetic_dataset>
     $<TARGET_FILE:slipsim_train> 2000 8000 150 60)
-set_tests_properties(slip_dpm_stream_memory PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(slip_dpm_stream_memory PROPERTIES LABELS slow TIMEOUT 300)
