@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -34,7 +35,9 @@ double PeakRssBytes() {
 
 void RunTrain(const TrainOptions& o) {
   // streams the file: the index in memory, each demo read once for the windows it holds
+  const auto t0 = std::chrono::steady_clock::now();
   DpmDatasetReader reader(o.data);
+  const double index_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ProgressLine bar(!o.quiet);
   const DpmTrainResult r = TrainDpm(reader, o.config, [&](const DpmEpochReport& e, int batch, int batches) {
     const std::string val = batch == batches ? fmt::format("val {:.4f} ({:.1f} deg rmse){}", e.validation_loss,
@@ -59,6 +62,7 @@ void RunTrain(const TrainOptions& o) {
     j["weights"] = weights;
     j["peak_rss_bytes"] = peak_rss;
     j["seconds_per_epoch"] = per_epoch;
+    j["index_seconds"] = index_seconds;
     j["data_seconds"] = r.data_seconds;
     std::cout << j.dump(1) << "\n";
   } else {
@@ -68,8 +72,9 @@ void RunTrain(const TrainOptions& o) {
     fmt::print("best epoch {} of {}: validation loss {:.4f} (rmse {:.2f} deg over 20 steps), {:.1f} s -> {} and {}\n",
                r.best_epoch, r.epochs.size(), best.validation_loss, best.validation_rmse * kRadToDeg,
                r.epochs.back().seconds, o.out, weights);
-    fmt::print("{} demos streamed from {}: examples read in {:.1f} s, {:.1f} s per epoch, peak memory {:.0f} MiB\n",
-               reader.index().demos.size(), o.data, r.data_seconds, per_epoch, peak_rss / (1024.0 * 1024.0));
+    fmt::print("{} demos streamed from {}: index read in {:.1f} s, examples in {:.1f} s, {:.1f} s per epoch, peak "
+               "memory {:.0f} MiB\n",
+               reader.index().demos.size(), o.data, index_seconds, r.data_seconds, per_epoch, peak_rss / (1024.0 * 1024.0));
   }
 }
 
