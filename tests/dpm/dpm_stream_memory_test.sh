@@ -27,6 +27,10 @@ peak_of() {  # demos -> prints "peak_rss_bytes seconds_per_epoch data_seconds"
   peak="$(grep -o '"peak_rss_bytes":[0-9.e+]*' <<< "$json" | cut -d: -f2)"
   per="$(grep -o '"seconds_per_epoch":[0-9.e+-]*' <<< "$json" | head -1 | cut -d: -f2)"
   data="$(grep -o '"data_seconds":[0-9.e+-]*' <<< "$json" | head -1 | cut -d: -f2)"
+  if [[ -z "$peak" || -z "$per" || -z "$data" ]]; then
+    echo "FAIL: $train --json printed no peak_rss_bytes, seconds_per_epoch or data_seconds" >&2
+    exit 1
+  fi
   echo "$n demos x ~$frames frames: file $(du -m "$f" | cut -f1) MiB (written in $(calc "$t1 - $t0") s)," \
     "peak RSS $(calc "$peak / 1048576") MiB, examples read in ${data} s, ${per} s per epoch" >&2
   (( keep )) || rm -f "$f"
