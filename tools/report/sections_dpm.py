@@ -50,7 +50,9 @@ def _training(page, results):
         ["epochs (best)", f"{t['epochs_run']} ({t['best_epoch']})", "&ndash;"],
         ["best validation RMSE [deg]", fmt(t["best_validation_rmse_rad"] * 57.29577951308232), "&ndash;"],
         ["training time [s]", fmt(t["seconds"], 1), "&ndash;"],
-    ])
+    ] + ([["per epoch [s], peak memory [MiB] (the file streamed)",
+           f"{fmt(t['seconds_per_epoch'], 1)}, {fmt(m['peak_rss_bytes'] / 1048576.0, 0)}", "&ndash;"]]
+         if "seconds_per_epoch" in t and "peak_rss_bytes" in m else []))
     page.paragraph("The split is by demonstration, stricter than the paper's split by sample: no window of a test "
                    "demonstration is seen in training.", "note")
 
