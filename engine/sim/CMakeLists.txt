@@ -8,6 +8,7 @@ add_library(slip_sim
   mesh_loader.cpp
   model_assembly.cpp
   object_defaults.cpp
+  palm_clearance.cpp
   pad_compliance.cpp
   package_path.cpp
   rigid_body_groups.cpp

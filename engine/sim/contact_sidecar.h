@@ -30,6 +30,7 @@ struct ObjectInfo {
   double width = 0.0;                 // [m] measured across the grasp axis at the grasp (0 = not measured)
   std::vector<std::string> inferred;           // object keys whose values were inferred
   std::vector<std::string> material_inferred;  // body link material keys taken from the preset
+  std::string grasp_note;  // why an inferred grasp moved from the default offset, or why it could not ("" = neither)
 };
 
 struct ContactSidecar {

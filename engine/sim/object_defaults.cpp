@@ -6,10 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <limits>
+#include <map>
 #include <mutex>
 
 #include "engine/core/config_error.h"
 #include "engine/core/pivot_model.h"
+#include "engine/sim/palm_clearance.h"
 #include "engine/sim/rigid_body_groups.h"
 #include "engine/sim/robot_model.h"
 #include "engine/sim/urdf_loader.h"
@@ -24,6 +28,7 @@ constexpr double kHertzForce = 10.0;             // normal force the Hertz patch
 constexpr double kPadWidth = 0.022;              // the pad across the object's long axis [m]
 constexpr double kRayReach = 2.0;                // rays start this far out [m] (objects are smaller)
 constexpr double kTie = 1e-9;                    // relative: equal principal moments
+constexpr double kProfileStep = 0.25;            // directions of the palm-clearance reach [deg]
 
 std::mutex& DefaultsMutex() {
   static std::mutex m;
@@ -83,6 +88,85 @@ class Caster {
 };
 
 std::string Mm(double metres) { return fmt::format("{:.1f} mm", metres * 1e3); }
+
+// a grasp axis at a point: across the narrower transverse principal direction, centred between
+// the surfaces
+struct Across {
+  int k = -1;                                                            // the principal axis it runs along
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();                           // unit
+  double width = std::numeric_limits<double>::infinity(), centre = 0.0;  // [m]; width inf: no chord
+};
+
+// The body beyond the grasp axis, for a grasp axis along x: its collision geometry's support h(u)
+// (CollisionSupport) along the directions u = cos(a) y + sin(a) z, y = z x x, a over 180..360 deg
+// in kProfileStep steps: the half-plane of the turn beyond the axis.
+struct Beyond {
+  std::vector<Eigen::Vector3d> u;
+  std::vector<double> h;  // [m]
+};
+Beyond BeyondProfile(const RobotModel& m, const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d y = z.cross(x);
+  Beyond b;
+  for (double a = 180.0; a <= 360.0 + 1e-9; a += kProfileStep) {
+    b.u.push_back(std::cos(a * kDegToRad) * y + std::sin(a * kDegToRad) * z);
+    b.h.push_back(CollisionSupport(m, b.u.back()));
+  }
+  return b;
+}
+
+// How far the body reaches beyond the grasp axis through p, from that axis [m]: max over u of
+// h(u) - p . u, the farthest point of a convex body from p in that half-plane (for several
+// shapes, of their convex hull; where the body is wider above the axis than below, that width
+// counts too: the measure errs on the side of clearance).
+double Reach(const Beyond& b, const Eigen::Vector3d& p) {
+  double r = 0.0;
+  for (std::size_t i = 0; i < b.u.size(); ++i) r = std::max(r, b.h[i] - p.dot(b.u[i]));
+  return r;
+}
+
+// The palm-clearance rule (ObjectDefaults::grasp_offset): as the object turns in the hand, the part
+// beyond the grasp axis swings toward the gripper's base; if it reaches (Reach) farther from the
+// axis than the base's face less kPalmMargin, the grasp moves away from the COM, step by step, to the first
+// offset where it clears, the pads' patch (patch_length along z) still on the body and the width
+// within the stroke. Moving away from the COM only lengthens the COM's lever above the axis, so it
+// never drops below the default offset. `offset` and `a` become the moved grasp; `note` says why,
+// or why it stayed.
+void MoveGraspClearOfPalm(const Caster& caster, const RobotModel& m, const Eigen::Vector3d& com, const Eigen::Vector3d& z,
+                          double patch_length, const ObjectDefaults& defaults,
+                          const std::function<Across(const Eigen::Vector3d&)>& across, double& offset, Across& a,
+                          std::string& note) {
+  const double palm = defaults.palm_distance ? *defaults.palm_distance : BundledGripperPalmDistance();
+  const double limit = palm - kPalmMargin;
+  std::map<int, Beyond> profiles;
+  auto reach = [&](const Across& c, double d) {
+    auto it = profiles.find(c.k);
+    if (it == profiles.end()) it = profiles.emplace(c.k, BeyondProfile(m, z, c.x)).first;
+    return Reach(it->second, com - d * z);
+  };
+  const double reach0 = reach(a, offset);
+  if (reach0 <= limit) return;
+  const std::string why = fmt::format("its far end reached {} from the grasp axis, more than the gripper's palm ({} behind the pads) less {}",
+                                      Mm(reach0), Mm(palm), Mm(kPalmMargin));
+  for (int i = 1;; ++i) {
+    const double d = offset + i * kGraspOffsetStep;
+    const Across c = across(com - d * z);
+    if (!std::isfinite(c.width)) break;  // past the far end
+    double lo = 0.0, hi = 0.0;
+    if (!caster.Chord(com - d * z + c.centre * c.x, z, lo, hi) || -lo < 0.5 * patch_length) break;  // pads over the end
+    if (c.width > defaults.max_width) continue;
+    const double r = reach(c, d);
+    if (r <= limit) {
+      note = fmt::format("moved to {:g} mm below the COM (default {:g} mm): {}; now {}", RoundTo(d * 1e3, 1e3),
+                         offset * 1e3, why, Mm(r));
+      offset = d;
+      a = c;
+      return;
+    }
+  }
+  note = fmt::format("kept {:g} mm below the COM: {}, and no grasp farther from the COM clears it with the pads on the body, "
+                     "so it may rest on the palm as it turns (--grasp-offset-mm or a sidecar grasp pose choose another)",
+                     offset * 1e3, why);
+}
 
 void SetMaterialKey(ContactMaterial& m, const std::string& key, const ContactMaterial& from) {
   if (key == "lateral_friction") m.lateral_friction = from.lateral_friction;
@@ -208,20 +292,26 @@ void CompleteObject(RobotModel& m, const ContactSidecar* sidecar, const ObjectDe
     });
     const Eigen::Vector3d z = Canonical(axes.col(order[0]));
     const Eigen::Vector3d com = g.X_RC.translation();
-    Eigen::Vector3d p = com - defaults.grasp_offset * z;
-    if (o.grasp_xyz) p = Eigen::Vector3d((*o.grasp_xyz)[0], (*o.grasp_xyz)[1], (*o.grasp_xyz)[2]);
-    // the grasp axis across the narrower transverse direction, centred between the surfaces
-    Eigen::Vector3d x = Eigen::Vector3d::Zero();
-    double best = std::numeric_limits<double>::infinity(), centre = 0.0;
-    for (int k : {order[1], order[2]}) {
-      const Eigen::Vector3d u = Canonical(axes.col(k));
-      double lo = 0.0, hi = 0.0;
-      if (caster.Chord(p, u, lo, hi) && lo <= 0.0 && hi >= 0.0 && hi - lo < best - 1e-9) {
-        best = hi - lo;
-        x = u;
-        centre = 0.5 * (lo + hi);
+    // the grasp axis at p across the narrower transverse direction, centred between the surfaces
+    auto across = [&](const Eigen::Vector3d& at) {
+      Across a;
+      for (int k : {order[1], order[2]}) {
+        const Eigen::Vector3d u = Canonical(axes.col(k));
+        double lo = 0.0, hi = 0.0;
+        if (caster.Chord(at, u, lo, hi) && lo <= 0.0 && hi >= 0.0 && hi - lo < a.width - 1e-9) a = {k, u, hi - lo, 0.5 * (lo + hi)};
       }
+      return a;
+    };
+    double offset = defaults.grasp_offset.value_or(kDefaultGraspOffset);
+    Eigen::Vector3d p = o.grasp_xyz ? Eigen::Vector3d((*o.grasp_xyz)[0], (*o.grasp_xyz)[1], (*o.grasp_xyz)[2])
+                                    : Eigen::Vector3d(com - offset * z);
+    Across a = across(p);
+    if (!o.grasp_xyz && !defaults.grasp_offset && std::isfinite(a.width)) {
+      MoveGraspClearOfPalm(caster, m, com, z, preset->patch_length, defaults, across, offset, a, o.grasp_note);
+      p = com - offset * z;
     }
+    const Eigen::Vector3d x = a.x;
+    const double best = a.width, centre = a.centre;
     if (!std::isfinite(best)) {
       double lo = 0.0, hi = 0.0;
       const bool along = caster.Chord(com, z, lo, hi);
@@ -340,7 +430,8 @@ std::vector<std::string> InferredValues(const RobotModel& m) {
     out.push_back(fmt::format("grasp frame at ({:g}, {:g}, {:g}) mm in link '{}' (grasp axis x = ({:.3g}, {:.3g}, {:.3g}), "
                               "long axis z = ({:.3g}, {:.3g}, {:.3g}))",
                               RoundTo(p.x(), 1e3), RoundTo(p.y(), 1e3), RoundTo(p.z(), 1e3), m.links[m.root].name,
-                              x.x() + 0.0, x.y() + 0.0, x.z() + 0.0, z.x() + 0.0, z.y() + 0.0, z.z() + 0.0));
+                              x.x() + 0.0, x.y() + 0.0, x.z() + 0.0, z.x() + 0.0, z.y() + 0.0, z.z() + 0.0) +
+                   (o.grasp_note.empty() ? "" : ", " + o.grasp_note));
   }
   if (has("surface_radius_mm"))
     out.push_back(fmt::format("surface_radius_mm {:g} (width {} across the grasp axis)", RoundTo(o.surface_radius * 1e3, 1e3),

@@ -2,7 +2,8 @@
 // Objects users bring: what a single-body URDF without (or with a partial) contact sidecar is
 // simulated with. The values the sidecar gives win, key by key; the rest come from a material
 // preset and from the geometry: the grasp frame sits on the body's longest principal axis at
-// a given distance below the centre of mass, its x axis (the grasp axis, through both pads)
+// a given distance below the centre of mass (by default moved farther from it until the part
+// beyond the grasp axis clears the gripper's palm as it turns), its x axis (the grasp axis, through both pads)
 // across the narrower of the two other principal directions, centred between the surfaces;
 // the surface radius is half the width across the grasp axis there, measured on the collision
 // geometry as the simulator sees it.
@@ -18,8 +19,11 @@ namespace slip {
 
 struct RobotModel;
 
-/// The grasp's default distance below the centre of mass along the longest principal axis [m].
+/// The grasp's default distance below the centre of mass along the longest principal axis [m];
+/// also the shortest lever the palm-clearance rule leaves the COM above the grasp axis.
 constexpr double kDefaultGraspOffset = 0.030;
+/// Steps the palm-clearance rule moves the inferred grasp by [m].
+constexpr double kGraspOffsetStep = 0.001;
 /// The widest object the gripper closes on (the 2F-85's stroke) [m].
 constexpr double kGripperStroke = 0.085;
 
@@ -47,7 +51,15 @@ double PresetPatchWidth(const MaterialPreset& preset, double surface_radius);
 
 struct ObjectDefaults {
   std::string material = "plastic";          // preset name
-  double grasp_offset = kDefaultGraspOffset;  // grasp below the COM along the longest principal axis [m]
+  // grasp below the COM along the longest principal axis [m]: given (--grasp-offset-mm), used as
+  // is; unset, kDefaultGraspOffset, moved farther from the COM in kGraspOffsetStep steps to the
+  // first grasp where the body's farthest point beyond the grasp axis (from that axis, on the
+  // collision geometry) is at most palm_distance - kPalmMargin, the pads' patch (the preset's
+  // patch length along the long axis) lies on the body and the width fits max_width; kept at
+  // the default when no grasp does (ObjectInfo::grasp_note says which)
+  std::optional<double> grasp_offset;
+  std::optional<double> palm_distance;  // pads' centre to the gripper base's face [m]; unset: the
+                                        // bundled 2F-85's (BundledGripperPalmDistance, 55 mm)
   double max_width = kGripperStroke;          // widest graspable width at the grasp [m]
 };
 

@@ -9,6 +9,7 @@
 #include "engine/core/grasp_frame.h"
 #include "engine/core/pivot_model.h"
 #include "engine/sim/object_defaults.h"
+#include "engine/sim/palm_clearance.h"
 #include "engine/sim/rigid_body_groups.h"
 #include "engine/sim/urdf_loader.h"
 #include "slip_build_info.h"
@@ -25,7 +26,7 @@ std::string AssetPath(const std::string& relative) { return std::string(SLIP_SOU
 SlipRigConfig WithDefaultRobots(SlipRigConfig config) {
   if (config.arm_urdf.empty()) config.arm_urdf = AssetPath("robots/ur5/ur5.urdf");
   if (config.gripper_urdf.empty())
-    config.gripper_urdf = AssetPath("robots/robotiq_2f85_tactile/robotiq_2f85_tactile.urdf");
+    config.gripper_urdf = BundledGripperUrdf();
   return config;
 }
 

@@ -91,7 +91,9 @@ TEST(ObjectDefaultsTest, LongAxisIsTheSmallestPrincipalMomentAndTheGraspAxisTheN
   TempDir dir;
   const auto x_long = LoadObjectUrdf(dir.Write("x.urdf", Cylinder(0.1, 0.02, 0.16, true)), ObjectDefaults{});
   const Eigen::Isometry3d X = x_long->LinkPoseInRoot(x_long->FindLink("grasp"));
-  EXPECT_TRUE(X.translation().isApprox(Eigen::Vector3d(-0.030, 0, 0), 1e-9)) << X.translation().transpose();
+  // 35 mm below the COM, not the default 30: there its far end would reach sqrt(50^2 + 20^2) =
+  // 53.9 mm from the grasp axis, past the palm less its margin (50 mm); at 35 mm, 49.2 mm
+  EXPECT_TRUE(X.translation().isApprox(Eigen::Vector3d(-0.035, 0, 0), 1e-9)) << X.translation().transpose();
   EXPECT_TRUE(X.linear().col(2).isApprox(Eigen::Vector3d::UnitX(), 1e-9));
   EXPECT_NEAR(x_long->object->surface_radius, 0.020, 5e-5);
 
@@ -101,6 +103,41 @@ TEST(ObjectDefaultsTest, LongAxisIsTheSmallestPrincipalMomentAndTheGraspAxisTheN
   EXPECT_TRUE(B.linear().col(0).cwiseAbs().isApprox(Eigen::Vector3d::UnitY(), 1e-9)) << B.linear();
   // (rays on a box see Bullet's 1 mm collision margin outside each face)
   EXPECT_NEAR(box->object->width, 0.040, 0.0021);
+}
+
+TEST(ObjectDefaultsTest, ALongCylinderIsGraspedFartherFromItsComSoItsFarEndClearsThePalm) {
+  TempDir dir;
+  auto grasp_z = [](const RobotModel& m) { return m.LinkPoseInRoot(m.FindLink(m.object->grasp_frame)).translation().z(); };
+  // 70 x 200 mm: 30 mm below the COM its far end reaches sqrt(70^2 + 35^2) = 78 mm from the grasp
+  // axis, past the palm (55 mm behind the pads); the first whole mm with sqrt((100 - d)^2 + 35^2)
+  // <= 55 - 5 mm is d = 65 (64.3 mm)
+  const std::string long_file = dir.Write("long.urdf", Cylinder(0.05, 0.035, 0.2));
+  const auto long_can = LoadObjectUrdf(long_file, ObjectDefaults{});
+  EXPECT_NEAR(grasp_z(*long_can), -0.065, 1e-9);
+  EXPECT_NEAR(long_can->object->com_distance, 0.065, 1e-9);     // the lever only grows
+  EXPECT_NEAR(long_can->object->surface_radius, 0.035, 5e-5);
+  const std::string& note = long_can->object->grasp_note;
+  EXPECT_EQ(note.find("moved to 65 mm below the COM (default 30 mm): its far end reached 78."), 0u) << note;
+  EXPECT_NE(note.find("more than the gripper's palm (55.0 mm behind the pads) less 5.0 mm; now 4"), std::string::npos) << note;
+  EXPECT_NE(InferredValues(*long_can)[1].find("grasp frame at (0, 0, -65) mm in link 'body'"), std::string::npos);
+  EXPECT_NE(InferredValues(*long_can)[1].find(note), std::string::npos);
+  // an offset given explicitly wins
+  ObjectDefaults given;
+  given.grasp_offset = kDefaultGraspOffset;
+  const auto as_given = LoadObjectUrdf(long_file, given);
+  EXPECT_NEAR(grasp_z(*as_given), -0.030, 1e-9);
+  EXPECT_EQ(as_given->object->grasp_note, "");
+  // 70 x 100 mm: its far end reaches sqrt(20^2 + 35^2) = 40 mm: the default stays
+  const auto short_can = LoadObjectUrdf(dir.Write("short.urdf", Cylinder(0.2, 0.035, 0.1)), ObjectDefaults{});
+  EXPECT_NEAR(grasp_z(*short_can), -0.030, 1e-9);
+  EXPECT_EQ(short_can->object->grasp_note, "");
+  // a palm 20 mm behind the pads: nothing 35 mm wide clears it with the pads on the body
+  ObjectDefaults tight;
+  tight.palm_distance = 0.020;
+  const auto kept = LoadObjectUrdf(long_file, tight);
+  EXPECT_NEAR(grasp_z(*kept), -0.030, 1e-9);
+  EXPECT_EQ(kept->object->grasp_note.find("kept 30 mm below the COM: its far end reached 78."), 0u) << kept->object->grasp_note;
+  EXPECT_NE(kept->object->grasp_note.find("no grasp farther from the COM clears it"), std::string::npos);
 }
 
 TEST(ObjectDefaultsTest, MaterialPresetsAndDeformableObjects) {

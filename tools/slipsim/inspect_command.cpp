@@ -121,7 +121,7 @@ nlohmann::json ToJson(const RobotModel& m, const std::string& not_graspable) {
                      {"grasp_frame", o.grasp_frame}, {"width_m", o.width}, {"com_distance_m", o.com_distance},
                      {"material", o.material}, {"lateral_friction", mat.lateral_friction},
                      {"patch_length_m", mat.patch_length}, {"patch_width_m", mat.patch_width},
-                     {"inferred", o.inferred}, {"material_inferred", o.material_inferred}};
+                     {"inferred", o.inferred}, {"material_inferred", o.material_inferred}, {"grasp_note", o.grasp_note}};
     const int grasp = m.FindLink(o.grasp_frame);
     if (grasp >= 0) {
       const Eigen::Isometry3d X = m.LinkPoseInRoot(grasp);

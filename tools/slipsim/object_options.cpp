@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "engine/sim/object_defaults.h"
+#include "engine/sim/palm_clearance.h"
 #include "engine/sim/robot_model.h"
 
 namespace slip::cli {
@@ -31,8 +32,10 @@ void AddObjectDefaultsOptions(CLI::App* cmd) {
            SetProcessObjectDefaults(d);
          },
          fmt::format("Where an object URDF without a grasp frame is grasped: this far below its centre of mass "
-                     "along its longest principal axis [mm] (default {:g})",
-                     kDefaultGraspOffset * 1e3))
+                     "along its longest principal axis [mm], as given (default {:g}, moved farther from the centre "
+                     "of mass until the part beyond the grasp axis clears the gripper's palm, {:g} mm behind the "
+                     "pads, by {:g} mm as the object turns)",
+                     kDefaultGraspOffset * 1e3, BundledGripperPalmDistance() * 1e3, kPalmMargin * 1e3))
       ->check(CLI::Range(-500.0, 500.0));
 }
 
