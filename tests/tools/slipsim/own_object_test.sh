@@ -28,13 +28,17 @@ cp "$root/tests/testdata/objects/cyl_d40_l200_m200.urdf" "$can"
 # inspect: what will be simulated, the inferred values marked
 "$slipsim" inspect "$can" >"$tmp/inspect.txt"
 check "inspect exit 0" test $? -eq 0
-check "inspect names the inferred grasp frame" grep -q "inferred: grasp frame at (0, 0, -30) mm" "$tmp/inspect.txt"
+# (40 x 200 mm: 30 mm below the COM, the default, its far end would reach 72.8 mm from the grasp axis,
+# past the palm, 55 mm behind the pads; 55 mm below, 49.2 mm: at most the palm less 5 mm)
+check "inspect names the inferred grasp frame" grep -q "inferred: grasp frame at (0, 0, -55) mm" "$tmp/inspect.txt"
+check "inspect says why the grasp moved" grep -qF "moved to 55 mm below the COM (default 30 mm): its far end reached 72.8 mm from the grasp axis, more than the gripper's palm (55.0 mm behind the pads) less 5.0 mm; now 49.2 mm" "$tmp/inspect.txt"
 "$slipsim" inspect "$can" --json --material metal --grasp-offset-mm 40 >"$tmp/inspect.json"
 check "inspect --json: the object block with the options' values" python3 - "$tmp/inspect.json" <<'PY'
 import json, sys
 o = json.load(open(sys.argv[1]))["object"]
 assert o["material"] == "metal" and o["lateral_friction"] == 0.6, o
 assert abs(o["grasp_origin_m"][2] + 0.040) < 1e-9 and abs(o["surface_radius_m"] - 0.020) < 1e-4, o
+assert o["grasp_note"] == "", o  # an offset given is used as given
 assert "surface_radius_mm" in o["inferred"] and "lateral_friction" in o["material_inferred"], o
 PY
 
