@@ -79,6 +79,7 @@ std::string ObjectSidecarText(const RobotModel& m) {
   } else {
     const auto& p = *o.grasp_xyz;
     const auto& r = *o.grasp_rpy;
+    if (!o.grasp_note.empty()) t += "  # the grasp: " + o.grasp_note + "\n";
     t += Line(2, "grasp_xyz_mm", fmt::format("[{}, {}, {}]", Mm(p[0]), Mm(p[1]), Mm(p[2])),
               "grasp frame origin in link '" + body.name + "' [mm], between the pads");
     t += Line(2, "grasp_rpy_deg",
