@@ -86,12 +86,14 @@ expect_error "a block folder of other settings" "manifest.json" "$TMP/bad.h5" "$
 # a randomized collect: the generated pool is shared by the processes, the bytes are the plain run's
 sed 's/^pool_size: .*/pool_size: 3/' "$SRC/assets/randomization/default.yaml" > "$TMP/spec.yaml"
 randomized=(collect --demos 8 --randomize "$TMP/spec.yaml" --max-seconds 1.5 --block-size 4 --quiet)
+# (the demos name their objects by path: both runs share one pool folder, which also tests the sharing)
+randomized+=(--pool-dir "$TMP/pool")
 "$SLIPSIM" "${randomized[@]}" --out "$TMP/rand_plain.h5" > /dev/null 2>&1
 check "randomized collect: exit 0" test -f "$TMP/rand_plain.h5"
 mpirun -np 2 --oversubscribe "$SLIPSIM" "${randomized[@]}" --out "$TMP/rand_np2.h5" > /dev/null 2>&1
 check "randomized collect under mpirun -np 2: the same bytes" \
   test "$(sha "$TMP/rand_np2.h5" 2> /dev/null)" = "$(sha "$TMP/rand_plain.h5")"
-check "the pool has its objects" test "$(ls -d "$TMP"/rand_np2.h5.objects/rand_* | wc -l)" -eq 3
+check "the pool has its objects" test "$(ls -d "$TMP"/pool/rand_* | wc -l)" -eq 3
 
 # a hyper-parameter sweep of train: the same results and models for any process count
 printf 'hidden: [8, 16]\n' > "$TMP/sweep.yaml"
