@@ -60,12 +60,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   Random rng{argc == 5 ? std::strtoull(argv[4], nullptr, 10) : 1u};
-  slip::DpmDataset ds;
-  ds.collect_seed = rng.state;
-  ds.demos.reserve(demos);
-  for (int k = 0; k < demos; ++k) ds.demos.push_back(Demo(k, frames, rng));
+  // demo by demo: a file far larger than memory can be written
   try {
-    slip::WriteDpmDataset(argv[1], ds);
+    slip::DpmDatasetWriter writer(argv[1], {100.0, rng.state});
+    for (int k = 0; k < demos; ++k) writer.Append(Demo(k, frames, rng));
+    writer.Finish();
   } catch (const slip::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
