@@ -8,43 +8,21 @@
 #include <fmt/format.h>
 
 #include "engine/core/config_error.h"
+#include "engine/dpm/hdf5_io.h"
 #include "engine/dpm/randomization_attrs.h"
 #include "slip_build_info.h"
 
 namespace slip {
 namespace {
 
+using hdf5::Fail;
+using hdf5::Handle;
+using hdf5::HasAttr;
+using hdf5::QuietErrors;
+using hdf5::ReadNumberAttr;
+using hdf5::ReadStringAttr;
+
 constexpr const char* kFormat = "slipsim-dpm-dataset";
-
-// closes an HDF5 handle at scope exit
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  operator hid_t() const { return id_; }
-  bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-// HDF5 prints its own error stack unless told not to; we throw one line instead
-struct QuietErrors {
-  QuietErrors() {
-    H5Eget_auto2(H5E_DEFAULT, &func, &data);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func, data); }
-  H5E_auto2_t func = nullptr;
-  void* data = nullptr;
-};
-
-[[noreturn]] void Fail(const std::string& path, const std::string& problem) { throw ConfigError(path + ": " + problem); }
 
 void Check(herr_t status, const std::string& path, const std::string& what) {
   if (status < 0) Fail(path, "cannot write " + what);
@@ -87,37 +65,6 @@ void WriteData(hid_t group, const char* name, hid_t mem_type, hid_t file_type, i
 }
 
 // --- reading
-
-bool HasAttr(hid_t obj, const char* name) { return H5Aexists(obj, name) > 0; }
-
-template <typename T>
-T ReadNumberAttr(hid_t obj, const char* name, hid_t mem_type, const std::string& where) {
-  if (!HasAttr(obj, name)) Fail(where, std::string("missing attribute ") + name);
-  Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  T v{};
-  if (!attr.ok() || H5Aread(attr, mem_type, &v) < 0) Fail(where, std::string("unreadable attribute ") + name);
-  return v;
-}
-
-std::string ReadStringAttr(hid_t obj, const char* name, const std::string& where) {
-  if (!HasAttr(obj, name)) Fail(where, std::string("missing attribute ") + name);
-  Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  Handle type(H5Aget_type(attr), H5Tclose);
-  if (!type.ok() || H5Tget_class(type) != H5T_STRING) Fail(where, std::string("attribute ") + name + " is not a string");
-  if (H5Tis_variable_str(type) > 0) {
-    char* s = nullptr;
-    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(mem, H5T_VARIABLE);
-    if (H5Aread(attr, mem, &s) < 0) Fail(where, std::string("unreadable attribute ") + name);
-    std::string out(s ? s : "");
-    H5free_memory(s);
-    return out;
-  }
-  std::string out(H5Tget_size(type), '\0');
-  if (H5Aread(attr, type, out.data()) < 0) Fail(where, std::string("unreadable attribute ") + name);
-  out.resize(out.find('\0') == std::string::npos ? out.size() : out.find('\0'));
-  return out;
-}
 
 // reads a dataset of `rank` dims; dims[0] frames, the others checked against `inner`
 template <typename T>

@@ -7,85 +7,25 @@
 #include <fmt/format.h>
 
 #include "engine/core/config_error.h"
+#include "engine/dpm/hdf5_io.h"
 
 namespace slip {
 namespace {
 
+using hdf5::Fail;
+using hdf5::Handle;
+using hdf5::QuietErrors;
+using hdf5::ReadNumberAttr;
+using hdf5::ReadStringAttr;
+
 constexpr const char* kFormat = "slipsim-dpm-dataset";
-
-[[noreturn]] void Fail(const std::string& where, const std::string& problem) {
-  throw ConfigError(where + ": " + problem);
-}
-
-// an HDF5 identifier closed at scope exit
-class Hid {
- public:
-  Hid(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Hid() {
-    if (id_ >= 0) close_(id_);
-  }
-  Hid(const Hid&) = delete;
-  Hid& operator=(const Hid&) = delete;
-  operator hid_t() const { return id_; }
-  bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-// HDF5 prints its error stack to stderr unless told not to; every failure here is one ConfigError line
-class QuietHdf5 {
- public:
-  QuietHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietHdf5(const QuietHdf5&) = delete;
-  QuietHdf5& operator=(const QuietHdf5&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-template <typename T>
-T NumberAttr(hid_t obj, const char* name, hid_t mem_type, const std::string& where) {
-  if (H5Aexists(obj, name) <= 0) Fail(where, std::string("missing attribute ") + name);
-  Hid attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  T v{};
-  if (!attr.ok() || H5Aread(attr, mem_type, &v) < 0) Fail(where, std::string("unreadable attribute ") + name);
-  return v;
-}
-
-std::string StringAttr(hid_t obj, const char* name, const std::string& where) {
-  if (H5Aexists(obj, name) <= 0) Fail(where, std::string("missing attribute ") + name);
-  Hid attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  if (!attr.ok()) Fail(where, std::string("unreadable attribute ") + name);
-  Hid type(H5Aget_type(attr), H5Tclose);
-  if (!type.ok() || H5Tget_class(type) != H5T_STRING) Fail(where, std::string("attribute ") + name + " is not a string");
-  if (H5Tis_variable_str(type) > 0) {
-    Hid mem(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(mem, H5T_VARIABLE);
-    char* s = nullptr;
-    if (H5Aread(attr, mem, &s) < 0) Fail(where, std::string("unreadable attribute ") + name);
-    std::string out(s ? s : "");
-    H5free_memory(s);
-    return out;
-  }
-  std::string out(H5Tget_size(type), '\0');
-  if (H5Aread(attr, type, out.data()) < 0) Fail(where, std::string("unreadable attribute ") + name);
-  out.resize(std::min(out.size(), out.find('\0')));
-  return out;
-}
 
 // the rows of a dataset of `rank` dims (rank 2: the column count must be `columns`)
 hsize_t Rows(hid_t group, const char* name, int rank, hsize_t columns, const std::string& where) {
   if (H5Lexists(group, name, H5P_DEFAULT) <= 0) Fail(where, std::string("missing dataset ") + name);
-  Hid set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+  Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
   if (!set.ok()) Fail(where, std::string(name) + ": unreadable");
-  Hid space(H5Dget_space(set), H5Sclose);
+  Handle space(H5Dget_space(set), H5Sclose);
   if (!space.ok() || H5Sget_simple_extent_ndims(space) != rank) Fail(where, std::string(name) + ": wrong rank");
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space, dims, nullptr);
@@ -96,7 +36,7 @@ hsize_t Rows(hid_t group, const char* name, int rank, hsize_t columns, const std
 // reads the whole dataset `name` (`values` elements) into `out`
 void ReadInto(hid_t group, const char* name, hid_t mem_type, size_t values, void* out, const std::string& where) {
   if (values == 0) return;
-  Hid set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+  Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
   if (!set.ok() || H5Dread(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
     Fail(where, std::string(name) + ": unreadable (truncated file?)");
 }
@@ -115,7 +55,7 @@ struct DpmDatasetReader::File {
 };
 
 DpmDatasetReader::DpmDatasetReader(const std::string& path) : path_(path), file_(std::make_unique<File>()) {
-  QuietHdf5 quiet;
+  QuietErrors quiet;
   if (FILE* f = std::fopen(path.c_str(), "rb")) {
     std::fclose(f);
   } else {
@@ -124,7 +64,7 @@ DpmDatasetReader::DpmDatasetReader(const std::string& path) : path_(path), file_
   if (H5Fis_hdf5(path.c_str()) <= 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
   // a small, fixed metadata cache: each demo is visited once, and HDF5's default cache (up to 32 MB of
   // header images, ~36 kB a demo once decoded) held 290 MB after reading 8,000 demos
-  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5AC_cache_config_t mdc{};
   mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
   H5Pget_mdc_config(fapl, &mdc);
@@ -139,14 +79,14 @@ DpmDatasetReader::DpmDatasetReader(const std::string& path) : path_(path), file_
   file_->file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
   if (file_->file < 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
   const hid_t file = file_->file;
-  if (H5Aexists(file, "format") <= 0 || StringAttr(file, "format", path) != kFormat)
+  if (H5Aexists(file, "format") <= 0 || ReadStringAttr(file, "format", path) != kFormat)
     Fail(path, std::string("not a slipsim DPM dataset (attribute format != ") + kFormat + ")");
-  const int64_t version = NumberAttr<int64_t>(file, "format_version", H5T_NATIVE_INT64, path);
+  const int64_t version = ReadNumberAttr<int64_t>(file, "format_version", H5T_NATIVE_INT64, path);
   if (version != kDpmDatasetFormatVersion)
     Fail(path, fmt::format("dataset format version {}, this slipsim reads {}", version, kDpmDatasetFormatVersion));
-  index_.frame_rate_hz = NumberAttr<double>(file, "frame_rate_hz", H5T_NATIVE_DOUBLE, path);
-  index_.collect_seed = NumberAttr<uint64_t>(file, "collect_seed", H5T_NATIVE_UINT64, path);
-  const int64_t count = NumberAttr<int64_t>(file, "demos", H5T_NATIVE_INT64, path);
+  index_.frame_rate_hz = ReadNumberAttr<double>(file, "frame_rate_hz", H5T_NATIVE_DOUBLE, path);
+  index_.collect_seed = ReadNumberAttr<uint64_t>(file, "collect_seed", H5T_NATIVE_UINT64, path);
+  const int64_t count = ReadNumberAttr<int64_t>(file, "demos", H5T_NATIVE_INT64, path);
   if (count < 0) Fail(path, fmt::format("attribute demos = {}", count));
   if (H5Lexists(file, "demos", H5P_DEFAULT) <= 0) Fail(path, "missing group demos");
   file_->demos = H5Gopen2(file, "demos", H5P_DEFAULT);
@@ -156,10 +96,10 @@ DpmDatasetReader::DpmDatasetReader(const std::string& path) : path_(path), file_
     const std::string name = DemoName(k);
     const std::string where = path + ": demos/" + name;
     if (H5Lexists(file_->demos, name.c_str(), H5P_DEFAULT) <= 0) Fail(path, "missing group demos/" + name);
-    Hid g(H5Gopen2(file_->demos, name.c_str(), H5P_DEFAULT), H5Gclose);
+    Handle g(H5Gopen2(file_->demos, name.c_str(), H5P_DEFAULT), H5Gclose);
     if (!g.ok()) Fail(where, "unreadable group");
     DpmDemoIndex& d = index_.demos[static_cast<size_t>(k)];
-    d.object = StringAttr(g, "object", where);
+    d.object = ReadStringAttr(g, "object", where);
     const hsize_t n = Rows(g, "static_frames", 2, kFrameTaxels, where);
     if (Rows(g, "dynamic_frames", 2, kTactilePads, where) != n || Rows(g, "label_angle", 1, 0, where) != n ||
         Rows(g, "true_angle", 1, 0, where) != n || Rows(g, "time", 1, 0, where) != n)
@@ -176,20 +116,20 @@ DpmDatasetReader::~DpmDatasetReader() = default;
 const DpmDemonstration& DpmDatasetReader::Demo(int k) {
   if (k < 0 || k >= static_cast<int>(index_.demos.size()))
     Fail(path_, fmt::format("no demonstration {} (the file holds {})", k, index_.demos.size()));
-  QuietHdf5 quiet;
+  QuietErrors quiet;
   const std::string name = DemoName(k);
   const std::string where = path_ + ": demos/" + name;
-  Hid g(H5Gopen2(file_->demos, name.c_str(), H5P_DEFAULT), H5Gclose);
+  Handle g(H5Gopen2(file_->demos, name.c_str(), H5P_DEFAULT), H5Gclose);
   if (!g.ok()) Fail(where, "unreadable group");
   DpmDemonstration& d = demo_;
   d.object = index_.demos[static_cast<size_t>(k)].object;
-  d.opening_units = static_cast<int>(NumberAttr<int64_t>(g, "opening_units", H5T_NATIVE_INT64, where));
-  d.seed = NumberAttr<uint64_t>(g, "seed", H5T_NATIVE_UINT64, where);
-  d.grasp_offset = NumberAttr<double>(g, "grasp_offset_m", H5T_NATIVE_DOUBLE, where);
-  d.object_tilt = NumberAttr<double>(g, "object_tilt_rad", H5T_NATIVE_DOUBLE, where);
-  d.friction_scale = NumberAttr<double>(g, "friction_scale", H5T_NATIVE_DOUBLE, where);
-  d.baseline_spread = NumberAttr<double>(g, "baseline_spread_counts", H5T_NATIVE_DOUBLE, where);
-  d.time_to_180 = NumberAttr<double>(g, "time_to_180_s", H5T_NATIVE_DOUBLE, where);
+  d.opening_units = static_cast<int>(ReadNumberAttr<int64_t>(g, "opening_units", H5T_NATIVE_INT64, where));
+  d.seed = ReadNumberAttr<uint64_t>(g, "seed", H5T_NATIVE_UINT64, where);
+  d.grasp_offset = ReadNumberAttr<double>(g, "grasp_offset_m", H5T_NATIVE_DOUBLE, where);
+  d.object_tilt = ReadNumberAttr<double>(g, "object_tilt_rad", H5T_NATIVE_DOUBLE, where);
+  d.friction_scale = ReadNumberAttr<double>(g, "friction_scale", H5T_NATIVE_DOUBLE, where);
+  d.baseline_spread = ReadNumberAttr<double>(g, "baseline_spread_counts", H5T_NATIVE_DOUBLE, where);
+  d.time_to_180 = ReadNumberAttr<double>(g, "time_to_180_s", H5T_NATIVE_DOUBLE, where);
   // the shapes were checked when the index was read; the arrays of std::array are contiguous rows
   const size_t n = static_cast<size_t>(index_.demos[static_cast<size_t>(k)].frames());
   static_assert(sizeof(d.static_frames[0]) == kFrameTaxels * sizeof(uint16_t));
