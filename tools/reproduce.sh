@@ -94,7 +94,9 @@ opening_of() {
 }
 
 collect() {
-  # the openings step 2 found (collect would otherwise grid-search them again)
+  # the openings step 2 found (collect would otherwise grid-search them again); blocks an interrupted
+  # earlier run left are of this step's inputs only if its stamp still matches, so the step starts clean
+  rm -rf "$out/dataset.h5.blocks"
   "$slipsim" collect --out "$out/dataset.h5" --demos "$demos" --objects train_a,train_b --seed "$seed" \
     --open "train_a=$(opening_of train_a),train_b=$(opening_of train_b)" --jobs "$jobs" --json \
     > "$out/collect.json"
