@@ -94,8 +94,8 @@ opening_of() {
 }
 
 collect() {
-  # the openings step 2 found (collect would otherwise grid-search them again); blocks an interrupted
-  # earlier run left are of this step's inputs only if its stamp still matches, so the step starts clean
+  # the openings step 2 found (collect would otherwise grid-search them again); the step reruns whole,
+  # so blocks an interrupted earlier run left go first (a fresh collect refuses them)
   rm -rf "$out/dataset.h5.blocks"
   "$slipsim" collect --out "$out/dataset.h5" --demos "$demos" --objects train_a,train_b --seed "$seed" \
     --open "train_a=$(opening_of train_a),train_b=$(opening_of train_b)" --jobs "$jobs" --json \
