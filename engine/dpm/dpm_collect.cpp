@@ -12,7 +12,6 @@
 #include "engine/core/config_error.h"
 #include "engine/core/controller_phase.h"
 #include "engine/scenario/episode.h"
-#include "engine/scenario/slip_procedure.h"
 #include "engine/sim/sim_robot.h"
 
 namespace slip {
@@ -208,48 +207,6 @@ DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmDemoF
       ++result.skipped;
     }
   }
-  return result;
-}
-
-DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmCollectProgress& progress) {
-  if (c.objects.empty()) throw ConfigError("collect: no objects given");
-  if (c.demos < 1) throw ConfigError("collect: --demos must be at least 1");
-  const int jobs = Jobs(c.jobs);
-  std::map<std::string, int> openings;
-
-  // 1. openings: given, or grid-searched with nominal settings
-  std::vector<std::string> to_search;
-  for (const std::string& o : c.objects) {
-    ResolveObjectUrdf(o);  // unknown ids throw here
-    auto it = c.openings.find(o);
-    if (it != c.openings.end()) {
-      openings[o] = it->second;
-    } else if (std::find(to_search.begin(), to_search.end(), o) == to_search.end()) {
-      to_search.push_back(o);
-    }
-  }
-  // one object a task (the grid search of each is sequential: it stops at the first slipping opening)
-  std::vector<int> found(to_search.size(), -1);
-  std::atomic<int> searched{0};
-  std::mutex progress_mutex;
-  ParallelFor(static_cast<int>(to_search.size()), jobs, [&](int k) {
-    SlipRigConfig rig;
-    rig.object_urdf = ResolveObjectUrdf(to_search[static_cast<size_t>(k)]);
-    found[static_cast<size_t>(k)] = GridSearchOpening(rig).opening_units;
-    if (progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress("gridsearch", ++searched, static_cast<int>(to_search.size()));
-    }
-  });
-  for (size_t k = 0; k < to_search.size(); ++k) {
-    if (found[k] < 0)
-      throw ConfigError(to_search[k] + ": object: does not slip past 90 deg within 7 s at any opening 0..15");
-    openings[to_search[k]] = found[k];
-  }
-
-  // 2. the demos on the simulated robot
-  DpmCollectResult result = CollectDemonstrations(c, SimDemoFactory(c, openings), progress);
-  result.openings = openings;
   return result;
 }
 

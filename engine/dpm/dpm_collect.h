@@ -3,7 +3,7 @@
 // controller) through the control loop on a robot, and records from the slope on every tactile
 // frame with its label (the training target) until the object has turned more than 180 deg.
 // The robot is any RobotInterface: a factory makes one set-up per demonstration. In simulation
-// (CollectDemonstrations with a config only) that is SimRobot with a seeded per-demo variation and
+// (SimDemoFactory; CollectDemonstrationsToFile in dpm_sharded_collect.h runs them in blocks) that is SimRobot with a seeded per-demo variation and
 // the accelerometer model as labels; on hardware it is the robot and a recorded label stream.
 // Parallel over demos, the result independent of the number of threads.
 
@@ -109,11 +109,6 @@ struct DpmCollectResult {
 /// config's slope, max_seconds and stall_seconds.
 DpmCollectResult CollectDemonstrations(const DpmCollectConfig& config, const DpmDemoFactory& factory,
                                        const DpmCollectProgress& progress = {});
-
-/// In simulation: the grid-searched opening of each object (in parallel over objects),
-/// then the demos on SimRobot (SimDemoFactory). Throws ConfigError for an unknown object or an object
-/// that never slips in 0..15 units.
-DpmCollectResult CollectDemonstrations(const DpmCollectConfig& config, const DpmCollectProgress& progress = {});
 
 /// The simulated set-ups: demo i on config.objects[i % n] at its opening, seeded with DpmDemoSeed,
 /// the grasp offset, initial tilt and friction varied, the accelerometer model as labels.

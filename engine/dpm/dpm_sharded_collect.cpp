@@ -58,6 +58,7 @@ void MergeDemoBlocks(const scale::BlockDirectory& dir, const scale::BlockPlan& p
                      uint64_t collect_seed, DpmShardedCollectResult& result) {
   // check every block before writing anything
   std::vector<std::string> paths;
+  std::vector<int> skipped;  // per block
   int left_out = 0;
   for (int k = 0; k < plan.blocks(); ++k) {
     const scale::BlockRange r = plan.Block(k);
@@ -74,7 +75,8 @@ void MergeDemoBlocks(const scale::BlockDirectory& dir, const scale::BlockPlan& p
     if (block.value("stage", "") != kDemoStage || block.value("block", -1) != k || block.value("first", -1) != r.first ||
         block.value("count", -1) != r.count)
       throw ConfigError(fmt::format("{}: not block {} (demos {}..{})", path, k, r.first, r.first + r.count - 1));
-    left_out += block.value("skipped", 0);
+    skipped.push_back(block.value("skipped", 0));
+    left_out += skipped.back();
     paths.push_back(path);
   }
   const std::string temp = dir.TempPath(out);
@@ -83,8 +85,7 @@ void MergeDemoBlocks(const scale::BlockDirectory& dir, const scale::BlockPlan& p
     DpmDatasetWriter writer(temp, {100.0, collect_seed});
     for (int k = 0; k < plan.blocks(); ++k) {
       const DpmDataset block = ReadDpmDataset(paths[static_cast<size_t>(k)]);
-      const int skipped_here = nlohmann::json::parse(ReadDpmDatasetAttribute(paths[static_cast<size_t>(k)], "block"))
-                                   .value("skipped", 0);
+      const int skipped_here = skipped[static_cast<size_t>(k)];
       if (static_cast<int>(block.demos.size()) + skipped_here != plan.Block(k).count)
         throw ConfigError(fmt::format("{}: holds {} demos and {} skipped, the block has {}", paths[static_cast<size_t>(k)],
                                       block.demos.size(), skipped_here, plan.Block(k).count));

@@ -86,7 +86,7 @@ BlockDirectory::BlockDirectory(ProcessGroup& group, std::string dir, nlohmann::j
         if (m.contains("stages") && m.at("stages").is_object()) stages_ = m.at("stages");
       } else if (mode_ == BlockMode::kMergeOnly) {
         throw ConfigError(manifest + ": missing (nothing to merge: run the blocks first)");
-      } else if (fs::exists(dir_) && !fs::is_empty(dir_)) {
+      } else if (fs::exists(dir_) && HoldsBlocks(dir_)) {  // (a job-array task beside may be writing the manifest)
         throw ConfigError(dir_ + ": exists and holds no block manifest (remove it or choose --block-dir)");
       }
       if (mode_ == BlockMode::kFresh || mode_ == BlockMode::kResume) RemoveTemporaries(dir_);

@@ -9,6 +9,7 @@
 #include "controllers/common/free_slip_controller.h"
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_dataset_file.h"
+#include "engine/dpm/dpm_sharded_collect.h"
 #include "engine/dpm/dpm_model_archive.h"
 #include "engine/dpm/dpm_predictor.h"
 #include "engine/dpm/dpm_weight_file.h"
@@ -18,6 +19,12 @@
 
 namespace slip {
 namespace {
+
+// collect in simulation as the CLI does (blocks, merged into a file), read back
+DpmDataset Collect(const DpmCollectConfig& c, const std::string& path) {
+  CollectDemonstrationsToFile(c, path, scale::ShardedRunOptions{});
+  return ReadDpmDataset(path);
+}
 
 DpmCollectConfig TinyCollect(int jobs) {
   DpmCollectConfig c;
@@ -30,8 +37,9 @@ DpmCollectConfig TinyCollect(int jobs) {
 }
 
 TEST(DpmCollect, DemonstrationsDoNotDependOnTheThreadCount) {
-  const DpmCollectResult one = CollectDemonstrations(TinyCollect(1));
-  const DpmCollectResult two = CollectDemonstrations(TinyCollect(2));
+  testing::TempDir dir;
+  const DpmDataset one = Collect(TinyCollect(1), dir.Path("one.h5"));
+  const DpmDataset two = Collect(TinyCollect(2), dir.Path("two.h5"));
   ASSERT_EQ(one.demos.size(), 4u);
   ASSERT_EQ(two.demos.size(), 4u);
   for (size_t i = 0; i < 4; ++i) {
@@ -41,15 +49,11 @@ TEST(DpmCollect, DemonstrationsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(one.demos[i].true_angle, two.demos[i].true_angle);
   }
   // and so does the file, byte for byte (no HDF5 modification times)
-  testing::TempDir dir;
-  auto bytes = [&](const DpmCollectResult& r, const std::string& name) {
-    DpmDataset ds;
-    ds.demos = r.demos;
-    WriteDpmDataset(dir.Path(name), ds);
+  auto bytes = [&](const std::string& name) {
     std::ifstream in(dir.Path(name), std::ios::binary);
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
-  EXPECT_EQ(bytes(one, "one.h5"), bytes(two, "two.h5"));
+  EXPECT_EQ(bytes("one.h5"), bytes("two.h5"));
   // each demo varies (seeded) and records until past 180 deg, at 100 Hz, with its own baseline
   EXPECT_NE(one.demos[0].grasp_offset, one.demos[1].grasp_offset);
   for (const DpmDemonstration& d : one.demos) {
@@ -149,7 +153,8 @@ TEST(DpmCollect, ARobotFailureOrAnAbortedProcedureIsAFailedRecording) {
 TEST(DpmCollect, UnknownObjectIsAConfigError) {
   DpmCollectConfig c = TinyCollect(1);
   c.objects = {"no_such_object"};
-  EXPECT_THROW(CollectDemonstrations(c), ConfigError);
+  testing::TempDir dir;
+  EXPECT_THROW(Collect(c, dir.Path("x.h5")), ConfigError);
 }
 
 // collect -> HDF5 -> train (tiny) -> model file -> streaming prediction
@@ -157,11 +162,7 @@ TEST(DpmEndToEnd, CollectTrainPredict) {
   testing::TempDir dir;
   DpmCollectConfig c = TinyCollect(2);
   c.demos = 6;
-  DpmDataset ds;
-  ds.collect_seed = c.seed;
-  ds.demos = CollectDemonstrations(c).demos;
-  WriteDpmDataset(dir.Path("d.h5"), ds);
-  const DpmDataset back = ReadDpmDataset(dir.Path("d.h5"));
+  const DpmDataset back = Collect(c, dir.Path("d.h5"));
 
   DpmTrainConfig t;
   t.architecture.lstm_hidden = 8;
