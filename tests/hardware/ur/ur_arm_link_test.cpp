@@ -301,7 +301,15 @@ TEST_F(UrArmLinkTest, AfterATimeoutAStopStillReachesTheProgram) {
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
   while (link.WaitState(s, 0.02)) {
   }
+  const std::uint64_t inputs_before = server_->counters().rtde_inputs_received;
   EXPECT_FALSE(link.SendMotion(UrMotion::kStop, {}));  // the link failed, the stop goes out anyway
+  // The loop may only step once the server holds the stop (the socket delivers it asynchronously).
+  const auto received_by = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (server_->counters().rtde_inputs_received == inputs_before &&
+         std::chrono::steady_clock::now() < received_by) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_GT(server_->counters().rtde_inputs_received, inputs_before);
   const std::size_t before = loop_->steps().size();
   loop_->Pause(false);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
