@@ -59,8 +59,11 @@ ExperimentConfig ExperimentConfigFromScene(const SceneConfig& scene) {
   const std::string id = e.bundled ? std::filesystem::path(e.object_urdf).stem().string() : std::string();
   const std::optional<int> opening = e.open_units ? e.open_units : BundledOpeningUnits(id);
   if (opening) c.params.Offer("open_units", std::to_string(*opening));
-  // the dpm_stopper's lookahead as calibrated for this simulator (its own default is the paper's l = 19)
-  if (c.controller == "dpm_stopper") c.params.Offer("lookahead", std::to_string(ActiveCalibration().lookahead));
+  // the lookahead l as calibrated for this simulator, for the controllers that close the gripper when the
+  // DPM's v[l] reaches the target: the time from that decision to a stopped object is the gripper's,
+  // whatever turns the object (gravity or the swing). The dpm_stopper's own default is the paper's l = 19.
+  if (c.controller == "dpm_stopper" || c.controller == "centrifugal_whip")
+    c.params.Offer("lookahead", std::to_string(ActiveCalibration().lookahead));
   c.target = e.target;
   for (const SceneEvent& ev : scene.events) c.events.push_back({ev.time, ev.target, ev.params});
   c.faults = scene.faults;

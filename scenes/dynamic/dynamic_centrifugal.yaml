@@ -4,7 +4,8 @@ description: >
   Dynamic experiment (b) of the paper (Fig. 4, bottom): Training B is grasped and opened by its grid-searched opening (assets/calibration)
   with no wrist slope; the base joint swings (speed ramped at 180 deg/s^2 up to the UR5's 180 deg/s, the other
   joints still), its centripetal acceleration pushes the object out in front of the fingertips and
-  gravity joins in; the gripper closes when the DPM's v[12] reaches 90 deg and the arm brakes. The tool
+  gravity joins in; the gripper closes when the DPM's v[l] reaches 90 deg (l the calibrated lookahead of
+  the stopping experiments, assets/calibration) and the arm brakes. The tool
   never rotates about the grasp axis (max_tool_rotation_deg ~ 0). Try
   --set controller.params.estimator=oracle for the ground-truth baseline.
 seed: 1
@@ -30,5 +31,4 @@ controller:
     model: out/reproduce/model.pt
     ramp_acceleration_deg_s2: 180
     swing_deg: 540
-    lookahead: 12
 metrics: [final_angle_deg, offset_deg, max_angle_deg, stop_time_s, max_tool_rotation_deg, step_latency_p99_us, wall_time_s]

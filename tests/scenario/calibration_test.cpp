@@ -152,7 +152,11 @@ TEST(CalibrationTest, ScenesInheritTheCalibrationAndMayOverride) {
       LoadScene(stop, {"experiment.grasp.open_units=4", "controller.params.lookahead=11"}));
   EXPECT_EQ(o.params.values().at("open_units"), "4");
   EXPECT_EQ(o.params.values().at("lookahead"), "11");
-  // the calibrated lookahead is the dpm_stopper's: other controllers keep their own defaults
+  // the centrifugal whip closes on v[l] as the dpm_stopper does: it takes the calibrated lookahead too
+  const ExperimentConfig w = ExperimentConfigFromScene(
+      LoadScene(std::string(SLIP_SOURCE_DIR) + "/scenes/dynamic/dynamic_centrifugal.yaml"));
+  EXPECT_EQ(w.params.values().at("lookahead"), std::to_string(c.lookahead));
+  // the other controllers keep their own values
   const ExperimentConfig t = ExperimentConfigFromScene(LoadScene(
       std::string(SLIP_SOURCE_DIR) + "/scenes/dynamic/dynamic_keep_orientation.yaml"));
   EXPECT_EQ(t.params.values().at("lookahead"), "5");
