@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "engine/core/config_error.h"
+#include "engine/dpm/dpm_dataset_reader.h"
 #include "engine/dpm/hdf5_io.h"
 #include "engine/dpm/randomization_attrs.h"
 #include "slip_build_info.h"
@@ -62,27 +63,6 @@ void WriteData(hid_t group, const char* name, hid_t mem_type, hid_t file_type, i
   Handle set(H5Dcreate2(group, name, file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
   if (!set.ok()) Fail(path, std::string("cannot create dataset ") + name);
   if (dims[0] > 0) Check(H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path, name);
-}
-
-// --- reading
-
-// reads a dataset of `rank` dims; dims[0] frames, the others checked against `inner`
-template <typename T>
-std::vector<T> ReadData(hid_t group, const char* name, hid_t mem_type, int rank, hsize_t inner, hsize_t& frames,
-                        const std::string& where) {
-  if (H5Lexists(group, name, H5P_DEFAULT) <= 0) Fail(where, std::string("missing dataset ") + name);
-  Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
-  Handle space(H5Dget_space(set), H5Sclose);
-  hsize_t dims[2] = {0, 0};
-  if (!space.ok() || H5Sget_simple_extent_ndims(space) != rank) Fail(where, std::string(name) + ": wrong rank");
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  if (rank == 2 && dims[1] != inner)
-    Fail(where, fmt::format("{}: {} columns, expected {}", name, dims[1], inner));
-  frames = dims[0];
-  std::vector<T> out(dims[0] * (rank == 2 ? dims[1] : 1));
-  if (!out.empty() && H5Dread(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    Fail(where, std::string(name) + ": unreadable");
-  return out;
 }
 
 }  // namespace
@@ -188,62 +168,6 @@ std::string ReadDpmDatasetAttribute(const std::string& path, const std::string& 
   return ReadStringAttr(file, name.c_str(), path);
 }
 
-DpmDataset ReadDpmDataset(const std::string& path) {
-  QuietErrors quiet;
-  if (FILE* f = std::fopen(path.c_str(), "rb")) {
-    std::fclose(f);
-  } else {
-    Fail(path, "cannot open the dataset file");
-  }
-  if (H5Fis_hdf5(path.c_str()) <= 0) Fail(path, "not an HDF5 file (corrupt or truncated?)");
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) Fail(path, "not an HDF5 file (corrupt or truncated?)");
-  if (!HasAttr(file, "format") || ReadStringAttr(file, "format", path) != kFormat)
-    Fail(path, std::string("not a slipsim DPM dataset (attribute format != ") + kFormat + ")");
-  const int64_t version = ReadNumberAttr<int64_t>(file, "format_version", H5T_NATIVE_INT64, path);
-  if (version != kDpmDatasetFormatVersion)
-    Fail(path, fmt::format("dataset format version {}, this slipsim reads {}", version, kDpmDatasetFormatVersion));
-  DpmDataset ds;
-  ds.frame_rate_hz = ReadNumberAttr<double>(file, "frame_rate_hz", H5T_NATIVE_DOUBLE, path);
-  ds.collect_seed = ReadNumberAttr<uint64_t>(file, "collect_seed", H5T_NATIVE_UINT64, path);
-  const int64_t count = ReadNumberAttr<int64_t>(file, "demos", H5T_NATIVE_INT64, path);
-  if (H5Lexists(file, "demos", H5P_DEFAULT) <= 0) Fail(path, "missing group demos");
-  Handle demos(H5Gopen2(file, "demos", H5P_DEFAULT), H5Gclose);
-  for (int64_t k = 0; k < count; ++k) {
-    const std::string name = fmt::format("{:04d}", k);
-    const std::string where = path + ": demos/" + name;
-    if (H5Lexists(demos, name.c_str(), H5P_DEFAULT) <= 0) Fail(path, "missing group demos/" + name);
-    Handle g(H5Gopen2(demos, name.c_str(), H5P_DEFAULT), H5Gclose);
-    DpmDemonstration d;
-    d.object = ReadStringAttr(g, "object", where);
-    d.opening_units = static_cast<int>(ReadNumberAttr<int64_t>(g, "opening_units", H5T_NATIVE_INT64, where));
-    d.seed = ReadNumberAttr<uint64_t>(g, "seed", H5T_NATIVE_UINT64, where);
-    d.grasp_offset = ReadNumberAttr<double>(g, "grasp_offset_m", H5T_NATIVE_DOUBLE, where);
-    d.object_tilt = ReadNumberAttr<double>(g, "object_tilt_rad", H5T_NATIVE_DOUBLE, where);
-    d.friction_scale = ReadNumberAttr<double>(g, "friction_scale", H5T_NATIVE_DOUBLE, where);
-    d.baseline_spread = ReadNumberAttr<double>(g, "baseline_spread_counts", H5T_NATIVE_DOUBLE, where);
-    d.time_to_180 = ReadNumberAttr<double>(g, "time_to_180_s", H5T_NATIVE_DOUBLE, where);
-    ReadRandomizationAttrs(g, d, where);
-    hsize_t n_static = 0, n_dyn = 0, n_label = 0, n_true = 0, n_time = 0, n_base = 0;
-    const auto s = ReadData<uint16_t>(g, "static_frames", H5T_NATIVE_UINT16, 2, kFrameTaxels, n_static, where);
-    const auto dy = ReadData<int16_t>(g, "dynamic_frames", H5T_NATIVE_INT16, 2, kTactilePads, n_dyn, where);
-    d.label_angle = ReadData<double>(g, "label_angle", H5T_NATIVE_DOUBLE, 1, 0, n_label, where);
-    d.true_angle = ReadData<double>(g, "true_angle", H5T_NATIVE_DOUBLE, 1, 0, n_true, where);
-    d.time = ReadData<double>(g, "time", H5T_NATIVE_DOUBLE, 1, 0, n_time, where);
-    const auto b = ReadData<uint16_t>(g, "baseline", H5T_NATIVE_UINT16, 1, 0, n_base, where);
-    if (n_base != kFrameTaxels) Fail(where, fmt::format("baseline has {} values, expected {}", n_base, kFrameTaxels));
-    if (n_dyn != n_static || n_label != n_static || n_true != n_static || n_time != n_static)
-      Fail(where, "static_frames, dynamic_frames, label_angle, true_angle and time differ in length");
-    std::copy(b.begin(), b.end(), d.baseline.begin());
-    d.static_frames.resize(n_static);
-    d.dynamic_frames.resize(n_static);
-    for (hsize_t i = 0; i < n_static; ++i) {
-      std::copy_n(s.begin() + i * kFrameTaxels, kFrameTaxels, d.static_frames[i].begin());
-      std::copy_n(dy.begin() + i * kTactilePads, kTactilePads, d.dynamic_frames[i].begin());
-    }
-    ds.demos.push_back(std::move(d));
-  }
-  return ds;
-}
+DpmDataset ReadDpmDataset(const std::string& path) { return DpmDatasetReader(path).ReadAll(); }
 
 }  // namespace slip

@@ -8,6 +8,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/dpm/hdf5_io.h"
+#include "engine/dpm/randomization_attrs.h"
 
 namespace slip {
 namespace {
@@ -130,6 +131,7 @@ const DpmDemonstration& DpmDatasetReader::Demo(int k) {
   d.friction_scale = ReadNumberAttr<double>(g, "friction_scale", H5T_NATIVE_DOUBLE, where);
   d.baseline_spread = ReadNumberAttr<double>(g, "baseline_spread_counts", H5T_NATIVE_DOUBLE, where);
   d.time_to_180 = ReadNumberAttr<double>(g, "time_to_180_s", H5T_NATIVE_DOUBLE, where);
+  ReadRandomizationAttrs(g, d, where);
   // the shapes were checked when the index was read; the arrays of std::array are contiguous rows
   const size_t n = static_cast<size_t>(index_.demos[static_cast<size_t>(k)].frames());
   static_assert(sizeof(d.static_frames[0]) == kFrameTaxels * sizeof(uint16_t));

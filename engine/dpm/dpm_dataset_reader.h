@@ -22,9 +22,9 @@ class DpmDatasetReader : public DpmDemoSource {
 
   const std::string& path() const { return path_; }
   const DpmDatasetIndex& index() const override { return index_; }
-  /// Reads demo `k` (attributes, frames, labels, baseline); throws ConfigError("<path>: demos/NNNN: ...").
+  /// Reads demo `k` (attributes and randomized draws, frames, labels, baseline); throws ConfigError("<path>: demos/NNNN: ...").
   const DpmDemonstration& Demo(int k) override;
-  /// Every demo, in order (the whole file in memory, as ReadDpmDataset).
+  /// Every demo, in order (the whole file in memory; ReadDpmDataset is this).
   DpmDataset ReadAll();
 
  private:

@@ -8,7 +8,9 @@
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_dataset_file.h"
 #include "engine/scale/block_stage.h"
+#include "engine/scale/file_digest.h"
 #include "engine/scenario/slip_procedure.h"
+#include "engine/sim/model_source_files.h"
 #include "engine/sim/slip_rig.h"
 #include "slip_build_info.h"
 
@@ -20,11 +22,15 @@ constexpr const char* kDemoStage = "demos";
 nlohmann::json CollectFingerprint(const DpmCollectConfig& c, const nlohmann::json& extra, int block_size) {
   nlohmann::json openings = nlohmann::json::object();
   for (const auto& [o, n] : c.openings) openings[o] = n;
+  std::vector<std::string> urdfs;
+  for (const std::string& o : c.objects) urdfs.push_back(ResolveObjectUrdf(o));  // unknown ids throw here
   return {{"command", "collect"},
           {"version", SLIP_VERSION},
           {"seed", c.seed},
           {"demos", c.demos},
           {"objects", c.objects},
+          {"model_files_digest", scale::FilesDigest(SlipRigSourceFiles(SlipRigConfig{}, urdfs))},
+          {"object_defaults", ProcessObjectDefaultsText()},
           {"openings_given", openings},
           {"grasp_offset_range_m", c.grasp_offset_range},
           {"tilt_range_rad", c.tilt_range},
@@ -126,7 +132,6 @@ DpmShardedCollectResult CollectDemonstrationsToFile(const DpmCollectConfig& c, c
   DpmShardedCollectResult result;
   std::vector<std::string> to_search;
   for (const std::string& o : c.objects) {
-    ResolveObjectUrdf(o);  // unknown ids throw here
     if (auto it = c.openings.find(o); it != c.openings.end()) {
       result.openings[o] = it->second;
     } else if (std::find(to_search.begin(), to_search.end(), o) == to_search.end()) {

@@ -4,10 +4,15 @@
 // guard against tampering.
 
 #include <string>
+#include <vector>
 
 namespace slip::scale {
 
 /// ConfigError naming the file when it cannot be read.
 std::string FileDigest(const std::string& path);
+
+/// One digest of several files' contents, in the order given (their paths do not enter it, so a
+/// copy of the same files elsewhere has the same digest). ConfigError naming a file that cannot be read.
+std::string FilesDigest(const std::vector<std::string>& paths);
 
 }  // namespace slip::scale

@@ -6,6 +6,7 @@ add_library(slip_sim
   contact_sidecar.cpp
   grasp_angle_sensor.cpp
   mesh_loader.cpp
+  model_source_files.cpp
   model_assembly.cpp
   object_defaults.cpp
   palm_clearance.cpp

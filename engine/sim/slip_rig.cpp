@@ -22,14 +22,6 @@ constexpr double kRayLength = 0.035;       // [m]
 
 std::string AssetPath(const std::string& relative) { return std::string(SLIP_SOURCE_DIR) + "/assets/" + relative; }
 
-// the bundled UR5 and 2F-85 where the config names none
-SlipRigConfig WithDefaultRobots(SlipRigConfig config) {
-  if (config.arm_urdf.empty()) config.arm_urdf = AssetPath("robots/ur5/ur5.urdf");
-  if (config.gripper_urdf.empty())
-    config.gripper_urdf = BundledGripperUrdf();
-  return config;
-}
-
 // tool0 in the arm base at the start: approach +x, fingers closing along y, grasp axis horizontal
 Eigen::Isometry3d StartToolPose(const SlipRigConfig& config) {
   Eigen::Isometry3d X_B_tool = Eigen::Isometry3d::Identity();
@@ -93,6 +85,12 @@ BodyGroupMass ObjectMassAbout(const RobotModel& model, int grasp_link) {
 }
 
 }  // namespace
+
+SlipRigConfig WithDefaultRobots(SlipRigConfig config) {
+  if (config.arm_urdf.empty()) config.arm_urdf = AssetPath("robots/ur5/ur5.urdf");
+  if (config.gripper_urdf.empty()) config.gripper_urdf = BundledGripperUrdf();
+  return config;
+}
 
 std::string ResolveObjectUrdf(const std::string& name_or_file) {
   std::error_code ec;

@@ -189,6 +189,9 @@ class SlipRig {
 /// rounding). Throws ConfigError when a URDF does not load or lacks what the rig needs.
 RobotDescription DescribeSlipRig(const SlipRigConfig& config);
 
+/// The config with the bundled UR5 and 2F-85 where it names no arm or gripper URDF.
+SlipRigConfig WithDefaultRobots(SlipRigConfig config);
+
 /// The bundled object URDF for an id (train_a, train_b, object_3..8), or the argument itself if it
 /// is a path to a file. Throws ConfigError for an unknown id.
 std::string ResolveObjectUrdf(const std::string& name_or_file);

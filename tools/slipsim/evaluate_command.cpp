@@ -23,6 +23,7 @@
 #include "tools/slipsim/sharded_options.h"
 #include "engine/scale/block_stage.h"
 #include "engine/scale/file_digest.h"
+#include "engine/sim/model_source_files.h"
 #include "slip_build_info.h"
 
 namespace slip::cli {
@@ -67,9 +68,12 @@ std::string StageName(const std::string& what) {
 nlohmann::json EvaluateFingerprint(const Options& opt, const StopEvaluationConfig& config, int block_size) {
   nlohmann::json objects = nlohmann::json::array(), controllers = nlohmann::json::array();
   for (const StopObject& o : config.objects)
-    objects.push_back({{"name", o.name}, {"urdf", o.urdf}, {"opening", o.opening}, {"urdf_digest", scale::FileDigest(o.urdf)}});
+    objects.push_back({{"name", o.name}, {"urdf", o.urdf}, {"opening", o.opening},
+                       {"files_digest", scale::FilesDigest(ModelSourceFiles(o.urdf))}});
   for (const StopController& c : config.controllers) controllers.push_back({{"label", c.label}, {"params", c.params}});
   return {{"command", "evaluate"}, {"version", SLIP_VERSION}, {"objects", objects}, {"controllers", controllers},
+          {"robot_files_digest", scale::FilesDigest(SlipRigSourceFiles(SlipRigConfig{}, {}))},
+          {"object_defaults", ProcessObjectDefaultsText()},
           {"model_digest", opt.model.empty() ? std::string() : scale::FileDigest(opt.model)},
           {"trials", config.trials}, {"seed", config.seed}, {"target_rad", config.target},
           {"tilt_jitter_rad", config.tilt_jitter}, {"settle_s", config.settle}, {"max_duration_s", config.max_duration},

@@ -10,6 +10,7 @@
 #include "engine/core/config_error.h"
 #include "engine/scale/block_stage.h"
 #include "engine/scale/file_digest.h"
+#include "engine/sim/model_source_files.h"
 #include "engine/sim/slip_rig.h"
 #include "slip_build_info.h"
 #include "tools/slipsim/object_options.h"
@@ -73,7 +74,7 @@ void RunManyGridSearches(const std::vector<std::string>& objects, uint64_t seed,
   nlohmann::json fingerprint_objects = nlohmann::json::array();
   for (const std::string& o : objects) {
     urdfs.push_back(ResolveObjectUrdf(o));  // unknown ids and missing files: now
-    fingerprint_objects.push_back({{"urdf", urdfs.back()}, {"digest", scale::FileDigest(urdfs.back())}});
+    fingerprint_objects.push_back({{"urdf", urdfs.back()}, {"files_digest", scale::FilesDigest(ModelSourceFiles(urdfs.back()))}});
   }
   if (out.empty() && (group.size() > 1 || scale::ModeOf(run) != scale::BlockMode::kFresh))
     throw ConfigError("gridsearch --objects under mpirun or with --resume/--blocks/--merge: give --out FILE.json");
@@ -87,7 +88,10 @@ void RunManyGridSearches(const std::vector<std::string>& objects, uint64_t seed,
     dir = std::make_unique<scale::BlockDirectory>(
         group, scale::BlockDirFor(run, out),
         nlohmann::json{{"command", "gridsearch"}, {"version", SLIP_VERSION}, {"seed", seed},
-                       {"objects", fingerprint_objects}, {"block_size", block_size}},
+                       {"objects", fingerprint_objects},
+                       {"robot_files_digest", scale::FilesDigest(SlipRigSourceFiles(SlipRigConfig{}, {}))},
+                       {"object_defaults", ProcessObjectDefaultsText()},
+                       {"block_size", block_size}},
         scale::ModeOf(run));
     if (!run.blocks.empty()) stage.selected = scale::ParseBlockSelection(run.blocks, plan.blocks(), "--blocks");
   }

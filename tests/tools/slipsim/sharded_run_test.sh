@@ -2,8 +2,8 @@
 # Scale-out end to end (README "Scaling out"): `collect` of 64 demonstrations and `evaluate` give the
 # same bytes (sha256) as the plain threaded run under `mpirun -np 1`, `-np 2` and `-np 4 --oversubscribe`,
 # as a job array (--blocks, then --merge) and after a killed run resumed with --resume; a block of
-# another seed, a missing block and a truncated block are one line naming the file, exit 2, and
-# nothing merged.
+# another seed, a missing block, a truncated block and a resume after an object's files changed are
+# one line naming the file, exit 2, and nothing merged.
 # Usage: sharded_run_test.sh SLIPSIM SOURCE_DIR
 set -u
 SLIPSIM=$1 SRC=$2
@@ -82,6 +82,15 @@ truncate -s 3000 "$TMP/bad.h5.blocks/demos_00002.h5"
 expect_error "a truncated block" "demos_00002.h5" "$TMP/bad.h5" "$SLIPSIM" "${collect[@]}" --out "$TMP/bad.h5" --merge
 spoil
 expect_error "a block folder of other settings" "manifest.json" "$TMP/bad.h5" "$SLIPSIM" "${collect[@]}" --seed 3 --out "$TMP/bad.h5" --resume
+
+# the objects' files are part of the run's settings: a sidecar edited between a task and the resume
+cp -r "$SRC/assets/objects/train_b" "$TMP/own"
+own=(collect --demos 8 --objects "$TMP/own/train_b.urdf" --open "$TMP/own/train_b.urdf=5" --max-seconds 1.5 --block-size 4 --quiet)
+"$SLIPSIM" "${own[@]}" --out "$TMP/own.h5" --blocks 0 > /dev/null 2>&1
+check "a job-array task on an object of one's own: its block" test -f "$TMP/own.h5.blocks/demos_00000.h5"
+sed -i 's/lateral_friction: [0-9.]*/lateral_friction: 0.61/' "$TMP/own/train_b.contact.yaml"
+expect_error "a resume after the object's sidecar changed" "manifest.json" "$TMP/own.h5" "$SLIPSIM" "${own[@]}" --out "$TMP/own.h5" --resume
+check "the changed object files are named" grep -q "model_files_digest" "$TMP/err"
 
 # a randomized collect: the generated pool is shared by the processes, the bytes are the plain run's
 sed 's/^pool_size: .*/pool_size: 3/' "$SRC/assets/randomization/default.yaml" > "$TMP/spec.yaml"
