@@ -10,12 +10,14 @@ DpmStopper::DpmStopper(std::shared_ptr<const DpmModel> model, const DpmStopperCo
       predictor_(std::move(model)),
       lookahead_(config.lookahead),
       validation_(config.validation),
-      belief_passes_(config.belief_passes) {}
+      belief_passes_(config.belief_passes),
+      decision_(config.median_frames) {}
 
 void DpmStopper::ResetEstimator(const RobotDescription&, const Observation& first) {
   predictor_.Reset(first.tactile_baseline);
   frames_ = 0;
   predicted_ = false;
+  decision_.Reset();
 }
 
 void DpmStopper::Update(const Observation& obs) noexcept {
@@ -29,6 +31,7 @@ void DpmStopper::Update(const Observation& obs) noexcept {
   telemetry_.has_prediction = true;
   telemetry_.prediction = v;
   telemetry_.estimate = v[0];
+  decision_.Push(v[lookahead_]);
   if (belief_passes_ > 0) {
     const DpmBelief& b = predictor_.Belief(belief_passes_, frames_);
     telemetry_.has_band = true;
@@ -42,12 +45,13 @@ bool DpmStopper::FrameValid(const Observation& obs) const noexcept {
 }
 
 bool DpmStopper::ShouldStop(const Observation&) const noexcept {
-  return predicted_ && telemetry_.prediction[lookahead_] >= config_.target;
+  return predicted_ && decision_.Median() >= config_.target;
 }
 
 bool DpmStopper::SetParameter(const std::string& key, const std::string& value) {
   if (key != "lookahead") return Stopper::SetParameter(key, value);
   lookahead_ = ControllerParams({{key, value}}, "event").Integer(key, 0, 0, kDpmHorizon - 1);
+  decision_.Reset();  // the window held another step's predictions
   return true;
 }
 
@@ -57,6 +61,7 @@ std::unique_ptr<Controller> MakeDpmStopper(const ControllerParams& params) {
   c.lookahead = params.Integer("lookahead", c.lookahead, 0, kDpmHorizon - 1);
   c.validation = params.Number("validation_deg", c.validation * 180.0 / M_PI, -360.0, 360.0) * M_PI / 180.0;
   c.belief_passes = params.Integer("belief_passes", c.belief_passes, 0, DpmPredictor::kMaxPasses);
+  c.median_frames = params.Integer("median_frames", c.median_frames, 1, MedianWindow::kMax);
   const std::string model = params.Text("model", "");
   if (model.empty())
     throw ConfigError(params.source() + ": controller 'dpm_stopper' needs parameter 'model' (a file from `slipsim train`)");

@@ -4,10 +4,13 @@
 // (10 ms each). The grasp is valid once `validation_frames` consecutive predictions v[l] stay below
 // `validation_deg` (90 deg); after the slope the gripper closes as soon as v[l] >= target.
 // l (`lookahead`, default 19) trades latency compensation (small l: overshoot) against undershoot.
+// `median_frames` > 1 decides on the median of v[l] over the latest frames instead (the dynamic
+// controllers' guard against single-frame outliers); the default 1 is the paper's rule.
 // Optionally (`belief_passes` > 0) the MC-dropout 95 % band is published for the viewer.
 
 #include <memory>
 
+#include "controllers/common/median_window.h"
 #include "controllers/common/stopper.h"
 #include "engine/dpm/dpm_predictor.h"
 
@@ -18,6 +21,7 @@ struct DpmStopperConfig {
   int lookahead = kDpmHorizon - 1;          ///< l in 0..19
   double validation = 90.0 * M_PI / 180.0;  ///< [rad] predictions below this validate the grasp
   int belief_passes = 0;                    ///< MC-dropout passes per frame for the band (0 = none)
+  int median_frames = 1;                    ///< v[l] decides as the median of this many latest frames
 };
 
 class DpmStopper final : public Stopper {
@@ -38,12 +42,13 @@ class DpmStopper final : public Stopper {
   int lookahead_;
   double validation_;
   int belief_passes_;
+  MedianWindow decision_;       // v[l] of the latest frames
   std::uint64_t frames_ = 0;    // frames pushed (MC seed)
   bool predicted_ = false;      // a prediction of the current window exists
 };
 
 /// Reads `model` (a model file from `slipsim train`; required), `lookahead`, `validation_deg`,
-/// `belief_passes` and the stopper keys.
+/// `belief_passes`, `median_frames` and the stopper keys.
 std::unique_ptr<Controller> MakeDpmStopper(const ControllerParams& params);
 
 }  // namespace slip

@@ -19,7 +19,7 @@ InHandEstimatorConfig InHandEstimatorFromParams(const ControllerParams& params, 
   c.oracle = source == "oracle";
   c.model = params.Text("model", "");
   c.lookahead = params.Integer("lookahead", c.lookahead, 0, kPredictionHorizon - 1);
-  c.median_frames = params.Integer("median_frames", c.oracle ? 1 : c.median_frames, 1, 15);
+  c.median_frames = params.Integer("median_frames", c.oracle ? 1 : c.median_frames, 1, MedianWindow::kMax);
   c.force_normalize = params.Flag("force_normalize", c.force_normalize);
   c.convention_slope = params.Number("convention_slope_deg", 10.0, 0.0, 45.0) * M_PI / 180.0;
   if (!c.oracle && c.model.empty())
@@ -28,7 +28,8 @@ InHandEstimatorConfig InHandEstimatorFromParams(const ControllerParams& params, 
   return c;
 }
 
-InHandEstimator::InHandEstimator(const InHandEstimatorConfig& config) : config_(config) {
+InHandEstimator::InHandEstimator(const InHandEstimatorConfig& config)
+    : config_(config), now_(config.median_frames), ahead_window_(config.median_frames) {
   if (!config_.oracle) {
     dpm_ = std::make_unique<DpmPredictor>(SharedDpmModel(config_.model));
     step_period_ = 1.0 / dpm_->frame_rate_hz();
@@ -41,7 +42,8 @@ void InHandEstimator::Reset(const Observation& first) {
   prediction_.fill(0.0);
   ready_ = false;
   last_time_ = -1.0;
-  ring_count_ = ring_next_ = 0;
+  now_.Reset();
+  ahead_window_.Reset();
   current_ = ahead_ = 0.0;
   pad_sum_.fill(0.0);
   pad_ref_.fill(0.0);
@@ -97,19 +99,10 @@ void InHandEstimator::LockForceReference() noexcept {
 
 void InHandEstimator::Publish() noexcept {
   // a short median: the DPM's single-frame outliers do not reach the decisions
-  now_ring_[ring_next_] = prediction_[0];
-  ahead_ring_[ring_next_] = prediction_[config_.lookahead];
-  const int n = config_.median_frames;
-  ring_next_ = (ring_next_ + 1) % n;
-  ring_count_ = std::min(ring_count_ + 1, n);
-  auto median = [&](const std::array<double, kMaxMedian>& ring) {
-    std::array<double, kMaxMedian> v = ring;
-    const int mid = ring_count_ / 2;
-    std::nth_element(v.begin(), v.begin() + mid, v.begin() + ring_count_);
-    return v[mid];
-  };
-  current_ = median(now_ring_);
-  ahead_ = median(ahead_ring_);
+  now_.Push(prediction_[0]);
+  ahead_window_.Push(prediction_[config_.lookahead]);
+  current_ = now_.Median();
+  ahead_ = ahead_window_.Median();
 }
 
 void InHandEstimator::PublishTo(ControllerTelemetry& telemetry, double tool_rotation) const noexcept {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "controllers/common/median_window.h"
 #include "engine/core/controller.h"
 #include "engine/core/controller_params.h"
 #include "engine/core/observation.h"
@@ -66,12 +67,10 @@ class InHandEstimator {
  private:
   InHandEstimatorConfig config_;
   std::unique_ptr<DpmPredictor> dpm_;
-  static constexpr int kMaxMedian = 15;
   void Publish() noexcept;                     // medians of the latest predictions
 
   std::array<double, kPredictionHorizon> prediction_{};
-  std::array<double, kMaxMedian> now_ring_{}, ahead_ring_{};
-  int ring_count_ = 0, ring_next_ = 0;
+  MedianWindow now_, ahead_window_;
   double current_ = 0.0, ahead_ = 0.0;
   std::array<double, kTactilePads> pad_sum_{};     // [counts] latest frame's sum above baseline per pad
   std::array<double, kTactilePads> pad_ref_{};     // [counts] locked reference (0 = not locked)

@@ -60,6 +60,18 @@ TEST(DpmStopperTest, ClosesWhenThePredictionAtTheLookaheadReachesTheTarget) {
   EXPECT_EQ(l10.lookahead(), 19);
 }
 
+TEST(DpmStopperTest, AMedianOfSteadyPredictionsClosesOnTheSameTick) {
+  // v[19] is 83 deg on every frame, so the median of the latest 5 is too: the same stop as the paper's rule
+  const auto obs = testing::MakeObservations({}, 300);
+  DpmStopper plain(RampModel(), Config(80.0, 19));
+  DpmStopperConfig c = Config(80.0, 19);
+  c.median_frames = 5;
+  DpmStopper median(RampModel(), c);
+  const int stop = RunUntilStop(plain, obs);
+  ASSERT_GT(stop, 0);
+  EXPECT_EQ(RunUntilStop(median, obs), stop);
+}
+
 TEST(DpmStopperTest, ValidatesOnlyWhenPredictionsStayBelowTheThreshold) {
   const auto obs = testing::MakeObservations({}, 400);
   DpmStopperConfig c = Config(80.0, 19);
@@ -76,6 +88,8 @@ TEST(DpmStopperTest, FactoryReadsItsParameters) {
   auto c = MakeDpmStopper(p);
   EXPECT_EQ(static_cast<DpmStopper&>(*c).lookahead(), 4);
   EXPECT_THROW(MakeDpmStopper(ControllerParams({{"model", "memory:ramp"}, {"lookahead", "20"}}, "t")), ConfigError);
+  EXPECT_THROW(MakeDpmStopper(ControllerParams({{"model", "memory:ramp"}, {"median_frames", "0"}}, "t")), ConfigError);
+  EXPECT_THROW(MakeDpmStopper(ControllerParams({{"model", "memory:ramp"}, {"median_frames", "16"}}, "t")), ConfigError);
   // with MC passes the band is published
   const auto obs = testing::MakeObservations({}, 20);
   c->Reset(RobotDescription{}, obs[0]);
