@@ -72,7 +72,7 @@ BridgeSetup BridgeSetupFromOptions(const BridgeOptions& o) {
   setup.target = experiment.target;
   // the arm's and gripper's description from the URDFs the simulator reads
   RobotDescription d = DescribeSlipRig(experiment.robot.rig);
-  d.tick_rate_hz = o.frequency_hz > 0.0 ? o.frequency_hz : experiment.robot.tick_rate_hz;
+  d.tick_rate_hz = experiment.robot.tick_rate_hz;
   d.tactile_rate_hz = experiment.robot.rig.tactile.frame_rate_hz;
   hw::HardwareRobotConfig& r = setup.robot;
   r.description = d;
@@ -94,7 +94,7 @@ std::unique_ptr<hw::HardwareRobot> MakeHardwareRobot(const BridgeOptions& o, con
   arm.script_port = Port(o.secondary_port, "secondary-port");
   arm.dashboard_port = Port(o.dashboard_port, "dashboard-port");
   arm.allow_motion = config.allow_motion;
-  arm.frequency_hz = config.description.tick_rate_hz;
+  arm.frequency_hz = o.frequency_hz;  // 0: every UR cycle
   arm.log = [](const char* line) { Line(line); };
   std::unique_ptr<hw::GripperLink> gripper;
   if (o.gripper == "urcap") {
@@ -200,9 +200,10 @@ void AddBridgeCommand(CLI::App& app) {
   cmd->add_option("--model", o->model, "DPM model file (the controller's 'model' parameter)");
   cmd->add_option("--csv", o->csv, "Write the per-tick record (the columns of run --csv, then the commands)");
   cmd->add_option("--duration-s", o->duration, "Episode length [s] (default: the scene's)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--frequency-hz", o->frequency_hz, "RTDE output frequency = the tick rate [Hz] (default: the scene's "
-                                                     "control rate)")
-      ->check(CLI::Range(1.0, 500.0));
+  cmd->add_option("--frequency-hz", o->frequency_hz,
+                  "RTDE output frequency [Hz], at least the scene's control rate (default 0: every UR cycle, 125 Hz on "
+                  "a CB3, 500 Hz on an e-Series; the tool rotation servo steps once per state package)")
+      ->check(CLI::Range(0.0, 500.0));
   cmd->add_flag("--quiet", o->quiet, "No line per command change");
   AddObjectDefaultsOptions(cmd);
   cmd->callback([o] {

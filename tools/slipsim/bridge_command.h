@@ -34,7 +34,7 @@ struct BridgeOptions {
   std::string csv;
   bool allow_motion = false;
   double duration = -1.0;           // [s]; < 0: the scene's
-  double frequency_hz = 0.0;        // [Hz]; 0: the scene's control rate
+  double frequency_hz = 0.0;        // [Hz] RTDE output rate; 0: every UR cycle (the controller's maximum)
   double workspace_m = 0.35;        // [m]
   double max_tool_rotation_deg = 180.0;
   double tactile_grace_ms = 0.0;    // [ms]

@@ -72,7 +72,9 @@ void RunServe(const ServeOptions& o) {
   if (o.seed >= 0) robot.rig.seed = static_cast<std::uint64_t>(o.seed);
   robot.duration = o.duration >= 0.0 ? o.duration : 1e9;  // serve ends the episode itself
   robot.oracle = false;
-  const double period = 1.0 / robot.tick_rate_hz;
+  // one controller cycle is one UR control cycle of the scene (the rig's arm servo cycle)
+  const double ur_rate_hz = robot.rig.control_rate_hz;
+  const double period = 1.0 / ur_rate_hz;
 
   // lock-step: a second cell, built alike, takes over at the client's first command, so the episode's
   // physics starts from the state `slipsim run` starts from, whatever the client did while connecting
@@ -102,15 +104,13 @@ void RunServe(const ServeOptions& o) {
   ur_config.primary_port = Port(o.primary_port, "primary-port");
   ur_config.secondary_port = Port(o.secondary_port, "secondary-port");
   ur_config.dashboard_port = Port(o.dashboard_port, "dashboard-port");
-  ur_config.frequency_hz = robot.tick_rate_hz;
-  // a controller whose RTDE rate is the tick: a CB3 at 125 Hz, else an e-Series (500 Hz) at a divider
-  // (the client reckons the rate it gets from the controller's version)
-  const double e_series_divider = 500.0 / robot.tick_rate_hz;
-  if (std::abs(robot.tick_rate_hz - 125.0) > 1e-9) {
-    if (std::abs(e_series_divider - std::round(e_series_divider)) > 1e-9)
-      throw ConfigError(fmt::format("{}: control rate {} Hz: the served UR streams at a CB3's 125 Hz or at 500 Hz / n "
-                                    "(an e-Series), e.g. 100 Hz",
-                                    o.scene, robot.tick_rate_hz));
+  ur_config.frequency_hz = ur_rate_hz;
+  // the UR cycle of the scene: a CB3 at 125 Hz, an e-Series at 500 Hz (the client reckons the rates
+  // it may ask for from the controller's version)
+  if (std::abs(ur_rate_hz - 125.0) > 1e-9) {
+    if (std::abs(ur_rate_hz - 500.0) > 1e-9)
+      throw ConfigError(fmt::format("{}: UR cycle {} ms: the served UR is a CB3 (8 ms) or an e-Series (2 ms)", o.scene,
+                                    1e3 / ur_rate_hz));
     ur_config.version = hw::UrControllerVersion{5, 11, 8, 112059};
   }
   ur_config.log = [](const std::string& line) { Note(line); };
@@ -130,7 +130,7 @@ void RunServe(const ServeOptions& o) {
   std::printf("modbus_device %s\ntactile_device %s\nready\n", modbus.device_path().c_str(),
               fingertips.device_path().c_str());
   std::fflush(stdout);
-  Note(fmt::format("{} at {:.0f} Hz, {} (seed {}); bound to {}", o.scene, robot.tick_rate_hz,
+  Note(fmt::format("{}: a UR cycle of {:.0f} Hz, {} (seed {}); bound to {}", o.scene, ur_rate_hz,
                    o.lock_step ? "lock-stepped to the client" : "real time", robot.rig.seed, o.bind));
 
   std::signal(SIGINT, OnSignal);
@@ -234,7 +234,7 @@ void RunServe(const ServeOptions& o) {
       deadline += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
       std::this_thread::sleep_until(deadline);
     }
-    // the program's request and the gripper's, then one tick
+    // the program's request and the gripper's, then one UR cycle
     const hw::UrProgramStep step = ur.StepProgram();
     const std::uint64_t writes = bank.request_writes();
     const bool gripper_changed = writes != request_writes;
@@ -305,9 +305,9 @@ void AddServeCommand(CLI::App& app) {
   cmd->add_option("--dashboard-port", o->dashboard_port, "Dashboard port (0 = the OS picks)");
   cmd->add_option("--urcap-port", o->urcap_port, "Robotiq URCap gripper socket (0 = the OS picks)");
   cmd->add_flag("--lock-step", o->lock_step,
-                "Advance one tick per client input package (a motion client); otherwise real time");
+                "Advance one UR cycle per client input package (a motion client); otherwise real time");
   cmd->add_option("--lock-step-timeout-s", o->lock_step_timeout,
-                  "How long a lock-stepped tick waits for the client before real time takes over [s]")
+                  "How long a lock-stepped cycle waits for the client before real time takes over [s]")
       ->check(CLI::Range(0.01, 60.0));
   cmd->add_option("--linger-s", o->linger, "Simulated seconds served after the client stopped, then exit")
       ->check(CLI::Range(0.0, 60.0));

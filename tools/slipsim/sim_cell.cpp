@@ -7,7 +7,17 @@
 
 namespace slip::cli {
 
-SimCell::SimCell(const SimRobotConfig& config) : robot_(config) {}
+namespace {
+
+// the robot read once per physics step: a cycle ends at whichever step the rig's UR cycle falls on
+SimRobotConfig PerStep(SimRobotConfig config) {
+  config.tick_rate_hz = 1.0 / config.rig.world.dt;
+  return config;
+}
+
+}  // namespace
+
+SimCell::SimCell(const SimRobotConfig& config) : robot_(PerStep(config)) {}
 
 void SimCell::Connect() {
   robot_.Connect();
@@ -15,6 +25,7 @@ void SimCell::Connect() {
   have_request_ = false;
   ended_ = false;
   const IoStatus status = robot_.Read(obs_);
+  fresh_ = obs_.tactile_fresh;
   target_ = obs_.joint_positions;
   angle0_ = robot_.rig().truth().angle;
   if (status != IoStatus::kOk) ended_ = true;
@@ -68,7 +79,13 @@ bool SimCell::Tick(hw::UrMotion motion, const std::array<double, 6>& q, bool gri
     ++summary_.motion_requests;
   }
   IoStatus status = robot_.Write(cmd);
-  if (status == IoStatus::kOk) status = robot_.Read(obs_);
+  // physics steps up to the next UR cycle (the step on which the rig's servo takes a target)
+  fresh_ = false;
+  while (status == IoStatus::kOk) {
+    status = robot_.Read(obs_);
+    fresh_ = fresh_ || obs_.tactile_fresh;
+    if (robot_.rig().ArmCycleDue()) break;
+  }
   ++summary_.ticks;
   if (status != IoStatus::kOk) {
     ended_ = true;

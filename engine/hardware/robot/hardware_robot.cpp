@@ -68,11 +68,15 @@ const char* UrSafetyModeName(std::int32_t safety_mode) noexcept {
 
 namespace {
 
-// the servo steps once per RTDE cycle, so its cycle is the tick
-RobotDescription ServoDescription(RobotDescription d) {
-  d.arm_control_rate_hz = d.tick_rate_hz;
+// the servo steps once per RTDE cycle: its cycle is the arm's state package
+RobotDescription ServoDescription(RobotDescription d, double rtde_hz) {
+  d.arm_control_rate_hz = rtde_hz;
   return d;
 }
+
+// [s] a state package this close before a tick's time counts as the tick's (timestamps are sums of
+// periods; packages are a millisecond or more apart)
+constexpr double kTickTolerance = 1e-6;
 
 }  // namespace
 
@@ -82,11 +86,12 @@ HardwareRobot::HardwareRobot(std::unique_ptr<ArmLink> arm, std::unique_ptr<Gripp
       gripper_(std::move(gripper)),
       tactile_(std::move(tactile)),
       config_(config),
-      servo_description_(ServoDescription(config.description)),
+      servo_description_(ServoDescription(config.description, config.description.tick_rate_hz)),
       servo_(servo_description_, UrKinematics()),
       limits_(config.description, config.limits, config.description.tick_rate_hz),
       baseline_(config.baseline_frames < 1 ? 1 : config.baseline_frames),
-      period_(1.0 / config.description.tick_rate_hz) {
+      period_(1.0 / config.description.tick_rate_hz),
+      tick_period_(1.0 / config.description.tick_rate_hz) {
   if (!arm_ || !gripper_ || !tactile_) throw HardwareError("HardwareRobot: the arm, gripper and tactile links are all needed");
   if (config_.baseline_frames < 1)
     throw HardwareError("HardwareRobot: tactile baseline of " + std::to_string(config_.baseline_frames) +
@@ -112,13 +117,15 @@ void HardwareRobot::Connect() {
   gripper_->Connect();
   tactile_->Connect();
   connected_ = true;
-  const double asked = config_.description.tick_rate_hz;
-  if (std::abs(arm_->frequency_hz() - asked) > kRateTolerance * asked) {
-    const std::string granted = std::to_string(arm_->frequency_hz());
+  const double tick_hz = config_.description.tick_rate_hz;
+  const double rtde_hz = arm_->frequency_hz();
+  if (!(rtde_hz >= tick_hz * (1.0 - kRateTolerance))) {
+    const std::string granted = std::to_string(rtde_hz);
     Disconnect();
-    throw HardwareError("RTDE: the controller grants " + granted + " Hz, the bridge ticks at " + std::to_string(asked) +
-                        " Hz (one tick per state package): ask for a frequency it grants exactly");
+    throw HardwareError("RTDE: the controller grants " + granted + " Hz, below the bridge's tick of " +
+                        std::to_string(tick_hz) + " Hz (each tick needs a state package): ask for more");
   }
+  period_ = 1.0 / rtde_hz;
   // the baseline: fresh frames with the fingers open, while the arm holds (a lock-stepped server
   // advances once the client's inputs arrive)
   baseline_.Reset();
@@ -178,14 +185,17 @@ void HardwareRobot::Connect() {
   R_BT_start_ = X_BT.linear();
   // the grasp frame's z: the object's upright direction (against gravity, base z up) at this start pose
   config_.description.X_tool_grasp = GraspFrameUprightAt(config_.description.X_tool_grasp, X_BT);
-  servo_description_.X_tool_grasp = config_.description.X_tool_grasp;
+  servo_description_ = ServoDescription(config_.description, rtde_hz);
   servo_ = ToolRotationServo(servo_description_, UrKinematics());
-  limits_ = ClientLimits(config_.description, config_.limits, config_.description.tick_rate_hz);
+  limits_ = ClientLimits(config_.description, config_.limits, rtde_hz);
   servo_.Reset(X_BT, state_.actual_q);
   limits_.Reset(X_BT, state_.actual_q);
   fresh_ = true;
   stale_tactile_ = 0;
   first_read_ = true;
+  tick_ = 0;
+  arm_mode_ = ArmMode::kHold;
+  joint_targets_ = state_.actual_q;
 }
 
 void HardwareRobot::Disconnect() noexcept {
@@ -231,7 +241,7 @@ bool HardwareRobot::PollTactile(bool& fresh) noexcept {
 }
 
 void HardwareRobot::Fill(Observation& obs) const noexcept {
-  obs.time = state_.timestamp - t0_;
+  obs.time = static_cast<double>(tick_) * tick_period_;
   obs.joint_positions = state_.actual_q;
   obs.joint_velocities = state_.actual_qd;
   obs.X_BT = PoseFromTcp(state_.actual_tcp_pose);
@@ -244,6 +254,19 @@ void HardwareRobot::Fill(Observation& obs) const noexcept {
   obs.oracle = OracleChannel{};
 }
 
+IoStatus HardwareRobot::CheckArmState() noexcept {
+  const double t = state_.timestamp - t0_;
+  if (!SafetyModeAllowsMotion(state_.safety_mode))
+    return Fail("the arm stopped itself: safety mode %s (%d) at t = %.3f s", UrSafetyModeName(state_.safety_mode),
+                state_.safety_mode, t);
+  if (state_.program_state == static_cast<std::int32_t>(UrProgramState::kWatchdogStop))
+    return Fail("the control program's watchdog stopped the arm at t = %.3f s (its inputs stopped changing)", t);
+  if (state_.program_state == static_cast<std::int32_t>(UrProgramState::kRunning)) program_seen_running_ = true;
+  if (program_seen_running_ && state_.program_state == static_cast<std::int32_t>(UrProgramState::kNotRunning))
+    return Fail("the control program stopped at t = %.3f s", t);
+  return IoStatus::kOk;
+}
+
 IoStatus HardwareRobot::Read(Observation& obs) noexcept {
   if (!connected_) {
     std::snprintf(reason_, sizeof(reason_), "HardwareRobot: not connected");
@@ -251,31 +274,44 @@ IoStatus HardwareRobot::Read(Observation& obs) noexcept {
   }
   if (ended_ != IoStatus::kOk) return ended_;
   if (!first_read_) {
-    // the next state package, the gripper's registers, the latest tactile frame
+    // the state packages up to the next tick's, each earlier one a UR cycle of the latest command;
+    // then the gripper's registers and the latest tactile frame
+    ++tick_;
+    const double due = static_cast<double>(tick_) * tick_period_;
     const double wait = config_.stale_arm_cycles * period_;
-    if (!arm_->WaitState(state_, wait))
-      return Fail("arm after t = %.3f s (waiting at most %d cycles, %.0f ms, for the next state): %s",
-                  state_.timestamp - t0_, config_.stale_arm_cycles, wait * 1e3, arm_->failure_reason());
+    bool fresh = false;
+    for (;;) {
+      if (!arm_->WaitState(state_, wait))
+        return Fail("arm after t = %.3f s (waiting at most %d cycles, %.0f ms, for the next state): %s",
+                    state_.timestamp - t0_, config_.stale_arm_cycles, wait * 1e3, arm_->failure_reason());
+      if (CheckArmState() != IoStatus::kOk) {
+        Fill(obs);  // the state that stopped (protective_stop set)
+        return ended_;
+      }
+      limits_.Measure(state_.actual_qd);
+      bool arrived = false;
+      if (!tactile_->Latest(frame_, arrived))
+        return Fail("tactile at t = %.3f s: %s", state_.timestamp - t0_, tactile_->failure_reason());
+      fresh = fresh || arrived;
+      if (state_.timestamp - t0_ + kTickTolerance >= due) break;
+      if (!ArmCycle()) return Fail("arm at t = %.3f s: %s", state_.timestamp - t0_, arm_->failure_reason());
+    }
     if (!gripper_->ReadStatus(gripper_status_))
       return Fail("gripper at t = %.3f s: %s", state_.timestamp - t0_, gripper_->failure_reason());
-    bool fresh = false;
-    if (!PollTactile(fresh))
+    if (!fresh && !PollTactile(fresh))
       return Fail("tactile at t = %.3f s: %s", state_.timestamp - t0_, tactile_->failure_reason());
     fresh_ = fresh;
     stale_tactile_ = fresh ? 0 : stale_tactile_ + 1;
+  } else {
+    limits_.Measure(state_.actual_qd);
+    if (CheckArmState() != IoStatus::kOk) {
+      Fill(obs);
+      return ended_;
+    }
   }
   first_read_ = false;
-  limits_.Measure(state_.actual_qd);
   ++stats_.ticks;
   Fill(obs);
-  if (!SafetyModeAllowsMotion(state_.safety_mode))
-    return Fail("the arm stopped itself: safety mode %s (%d) at t = %.3f s", UrSafetyModeName(state_.safety_mode),
-                state_.safety_mode, obs.time);
-  if (state_.program_state == static_cast<std::int32_t>(UrProgramState::kWatchdogStop))
-    return Fail("the control program's watchdog stopped the arm at t = %.3f s (its inputs stopped changing)", obs.time);
-  if (state_.program_state == static_cast<std::int32_t>(UrProgramState::kRunning)) program_seen_running_ = true;
-  if (program_seen_running_ && state_.program_state == static_cast<std::int32_t>(UrProgramState::kNotRunning))
-    return Fail("the control program stopped at t = %.3f s", obs.time);
   if (stale_tactile_ >= stale_tactile_limit_)
     return Fail("tactile: no fresh frame in %d ticks at t = %.3f s", stale_tactile_, obs.time);
   if (obs.time + 1e-9 >= config_.duration) ended_ = IoStatus::kFinished;
@@ -309,27 +345,31 @@ IoStatus HardwareRobot::Write(const Command& cmd) noexcept {
       ++stats_.gripper_writes_withheld;
     }
   }
-  // then the arm: one request per tick, last (a lock-stepped server advances once it arrives)
-  bool sent = true;
-  JointTargets target{};
+  // then the arm: the command answers the tick's state package, last (a lock-stepped server
+  // advances once it arrives); it stays the latest for the UR cycles until the next tick
+  arm_mode_ = cmd.arm_mode;
   switch (cmd.arm_mode) {
     case ArmMode::kServoJoints:
       servo_.Deactivate();
-      sent = SendServo(cmd.joint_targets);
+      joint_targets_ = cmd.joint_targets;
       break;
     case ArmMode::kToolRotation:
       servo_.SetTarget(cmd.tool_rotation);
-      [[fallthrough]];
+      break;
     case ArmMode::kHold:
-      if (servo_.Update(state_.actual_q, target)) {
-        sent = SendServo(target);
-      } else {
-        sent = arm_->SendMotion(UrMotion::kHold, state_.actual_q);
-      }
       break;
   }
-  if (!sent) return Fail("arm at t = %.3f s: %s", state_.timestamp - t0_, arm_->failure_reason());
+  if (!ArmCycle()) return Fail("arm at t = %.3f s: %s", state_.timestamp - t0_, arm_->failure_reason());
   return IoStatus::kOk;
+}
+
+bool HardwareRobot::ArmCycle() noexcept {
+  ++stats_.arm_cycles;
+  if (arm_mode_ == ArmMode::kServoJoints) return SendServo(joint_targets_);
+  // kToolRotation, and kHold while the servo still turns toward its latest target (as in the simulator)
+  JointTargets target{};
+  if (servo_.Update(state_.actual_q, target)) return SendServo(target);
+  return arm_->SendMotion(UrMotion::kHold, state_.actual_q);
 }
 
 }  // namespace slip::hw

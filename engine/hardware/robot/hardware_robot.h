@@ -5,9 +5,16 @@
 // open-gripper tactile baseline (TactileBaseline), the tool rotation from the TCP pose and
 // kToolRotation as servoj targets (grasp_frame.h, ToolRotationServo).
 //
-// One tick is one RTDE state package: Read waits for the next one (RobotDescription::tick_rate_hz is
-// the RTDE output frequency; Connect fails when the controller grants another). Every target the
-// bridge sends passes ClientLimits first. Stops, each ending the episode as kFailed with one line:
+// Two clocks, as in a UR driver: the arm's RTDE state packages (the controller's frequency_hz(), at
+// least the tick rate: 125 Hz on a CB3, 500 Hz on an e-Series) and the control tick
+// (RobotDescription::tick_rate_hz), both on the controller's timestamps from the end of Connect.
+// Each state package is one UR cycle: the tool rotation servo steps once and that cycle's target
+// goes out (or the latest joint targets again, or a hold), from the latest command. Tick k is the
+// first package at or after k / tick_rate_hz: Read returns it (obs.time = k / tick_rate_hz, the arm
+// state that package's) and Write answers it with the new command; the packages before it Read
+// answers itself with the previous command. So a command acts from the first UR cycle at or after
+// its tick, as in the simulator. Every target the bridge sends passes ClientLimits first (per RTDE
+// cycle). Stops, each ending the episode as kFailed with one line:
 // - no arm state within two RTDE cycles, no fresh tactile frame in three ticks, a link that failed:
 //   the arm is stopped (UrMotion::kStop) and the gripper closed (at the latest request's speed and
 //   force: a closed grasp keeps the object), as far as the links still answer;
@@ -31,8 +38,8 @@ namespace slip::hw {
 
 struct HardwareRobotConfig {
   /// Joint limits and speed from the arm's URDF, the grasp frame from the gripper's pad frames (the
-  /// same sources the simulator reads), the servo's acceleration limit; tick_rate_hz = the RTDE
-  /// output frequency asked for [Hz].
+  /// same sources the simulator reads), the servo's acceleration limit; tick_rate_hz = the control
+  /// tick [Hz] (at most the arm's RTDE frequency).
   RobotDescription description;
   ClientLimitsConfig limits;
   bool allow_motion = false;         ///< false: a dry run (no arm motion, no gripper write)
@@ -53,6 +60,7 @@ struct HardwareRobotConfig {
 /// What the robot did on its own behalf (for the CLI's summary and tests).
 struct HardwareRobotStats {
   std::uint64_t ticks = 0;                 ///< Reads that returned a state
+  std::uint64_t arm_cycles = 0;            ///< state packages answered with a motion request (each UR cycle)
   std::uint64_t gripper_writes_sent = 0;
   std::uint64_t gripper_writes_withheld = 0;  ///< dry run: gripper requests not written
   bool arm_stopped = false;                ///< the stop's UrMotion::kStop went out on a working link (on a
@@ -73,9 +81,9 @@ class HardwareRobot final : public RobotInterface {
   /// The configured description; after Connect the grasp frame's z is the object's upright direction
   /// at the arm's actual start pose (the grasp axis and origin are the gripper's).
   RobotDescription Describe() const override { return config_.description; }
-  /// Connects the three links (HardwareError on any), checks the granted RTDE frequency and that the
-  /// pads touch nothing (gOBJ: not stopped by contact), and captures the tactile baseline while the
-  /// arm holds.
+  /// Connects the three links (HardwareError on any), checks that the granted RTDE frequency is at
+  /// least the tick rate and that the pads touch nothing (gOBJ: not stopped by contact), and captures
+  /// the tactile baseline while the arm holds.
   void Connect() override;
   void Disconnect() noexcept override;
   IoStatus Read(Observation& obs) noexcept override;
@@ -94,6 +102,10 @@ class HardwareRobot final : public RobotInterface {
   /// Stops the arm and closes the gripper (as far as the links answer).
   void SafeStop() noexcept;
   bool SendServo(JointTargets target) noexcept;
+  /// One UR cycle of the latest arm command: the servo's target, the joint targets or a hold.
+  bool ArmCycle() noexcept;
+  /// The arm's own stops in the latest state package (kOk while none).
+  IoStatus CheckArmState() noexcept;
   void Fill(Observation& obs) const noexcept;
   /// The latest tactile frame into frame_, waiting up to tactile_grace for a fresh one.
   bool PollTactile(bool& fresh) noexcept;
@@ -106,7 +118,11 @@ class HardwareRobot final : public RobotInterface {
   ToolRotationServo servo_;
   ClientLimits limits_;
   TactileBaseline baseline_;
-  double period_ = 0.01;                // [s] of one RTDE cycle
+  double period_ = 0.01;                // [s] of one RTDE cycle (the granted frequency)
+  double tick_period_ = 0.01;           // [s] of one control tick
+  std::int64_t tick_ = 0;               // the current tick's index (0 at Connect)
+  ArmMode arm_mode_ = ArmMode::kHold;   // the latest command's arm part
+  JointTargets joint_targets_{};        // [rad] its joint targets (kServoJoints)
   bool connected_ = false;
   bool first_read_ = true;
   IoStatus ended_ = IoStatus::kOk;

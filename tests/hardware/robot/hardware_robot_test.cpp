@@ -214,16 +214,45 @@ TEST(HardwareRobotTest, ABrokenGripperLinkStopsTheArm) {
   EXPECT_EQ(rig.arm->stops(), 1u);
 }
 
-TEST(HardwareRobotTest, ConnectRefusesAnotherRtdeFrequency) {
+TEST(HardwareRobotTest, ConnectRefusesAnRtdeFrequencyBelowTheTickRate) {
+  FakeArmScript slow;
+  slow.frequency_hz = 50.0;
+  Rig rig = MakeRig(slow);
+  try {
+    rig.robot->Connect();
+    FAIL() << "connected at 50 Hz while ticking at 100 Hz";
+  } catch (const HardwareError& e) {
+    EXPECT_NE(std::string(e.what()).find("grants 50"), std::string::npos) << e.what();
+  }
+}
+
+// A CB3 streams every UR cycle (125 Hz) under a 100 Hz tick: the servo steps once per state package,
+// each tick is the first package at or after its time, and the packages in between go out with the
+// latest command (the fake arm reaches each target by the next package).
+TEST(HardwareRobotTest, AtACb3sRateTheServoStepsOncePerStatePackage) {
   FakeArmScript cb3;
   cb3.frequency_hz = 125.0;
   Rig rig = MakeRig(cb3);
-  try {
-    rig.robot->Connect();
-    FAIL() << "connected at 125 Hz while ticking at 100 Hz";
-  } catch (const HardwareError& e) {
-    EXPECT_NE(std::string(e.what()).find("grants 125"), std::string::npos) << e.what();
+  rig.robot->Connect();
+  Observation obs;
+  ASSERT_EQ(rig.robot->Read(obs), IoStatus::kOk);
+  const int start = rig.arm->states();  // the package tick 0 read
+  const double rate = HardwareTestDescription().tool_rotation_rate;
+  Command turn;
+  turn.arm_mode = ArmMode::kToolRotation;
+  turn.tool_rotation = 0.2;
+  for (int k = 1; k <= 12; ++k) {
+    ASSERT_EQ(rig.robot->Write(turn), IoStatus::kOk);
+    ASSERT_EQ(rig.robot->Read(obs), IoStatus::kOk) << rig.robot->failure_reason();
+    EXPECT_NEAR(obs.time, 0.01 * k, 1e-12) << "the tick's time";
+    // tick k is package ceil(1.25 k) after tick 0's; one servo step (rate / 125 Hz) per package before it
+    const int packages = static_cast<int>(std::ceil(1.25 * k - 1e-9));
+    EXPECT_EQ(rig.arm->states() - start, packages) << "tick " << k;
+    EXPECT_NEAR(obs.tool_rotation, packages * rate / 125.0, 1e-6) << "tick " << k;
   }
+  EXPECT_EQ(rig.robot->stats().arm_cycles, static_cast<std::uint64_t>(rig.arm->states() - start))
+      << "every package from tick 0's to the one before the latest tick's answered once";
+  EXPECT_EQ(rig.arm->motion_commands_sent(), rig.robot->stats().arm_cycles);
 }
 
 // a gripper whose fingers stand on an object

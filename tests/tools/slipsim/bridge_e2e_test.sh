@@ -6,26 +6,29 @@
 # - the DPM's estimate and last prediction equal (to the CSV's 1e-4 deg) until the arm first moves:
 #   every tactile frame, the open-gripper baseline included, reaches the controller unchanged, once,
 #   in its own tick;
-# - from then on the latency is one tick (10 ms): the bridge's servoj target goes out at the end of
-#   a tick and the served arm steps to it during the next RTDE cycle, where the simulator's own drive
-#   interpolates it within the tick at its UR cycle (8 ms). So each bridge value lies within the
+# - from then on, within the latency of the UR cycle. serve streams every UR cycle (a CB3: 125 Hz),
+#   the bridge ticks at 100 Hz on the first state package at or after each tick's time and steps the
+#   tool rotation servo once per package, so the arm takes the same targets at the same UR cycles as
+#   the simulator's own drive. What is later: the tick's arm state is that package's (0 to 6 ms after
+#   the tick) and the gripper's request reaches the gripper at that package's cycle (0 to 6 ms after
+#   the tick, where the simulator applies it at the tick). So each bridge value lies within the
 #   direct run's values of the ticks before, at and after it, give or take 1 deg (the object's slip
-#   follows the slightly different arm path; measured on Training A: estimate 0.26 deg, the
-#   prediction 0.5 s ahead 0.82 deg), and the tool rotation within 0.5 deg.
+#   follows the slightly later close), and the tool rotation within 0.5 deg.
 # Usage: bridge_e2e_test.sh SLIPSIM SOURCE_DIR MODEL_WRITER CONTROLLER (timed_stopper | dpm_stopper)
-#        [GRIPPER: modbus (default) | urcap]
+#        [GRIPPER: modbus (default) | urcap] [OBJECT: train_a (default) | train_b]
 set -u
-SLIPSIM=$1 SRC=$2 MODEL_WRITER=$3 CONTROLLER=$4 GRIPPER=${5:-modbus}
+SLIPSIM=$1 SRC=$2 MODEL_WRITER=$3 CONTROLLER=$4 GRIPPER=${5:-modbus} OBJECT=${6:-train_a}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 source "$(dirname "$0")/bridge_test_lib.sh"
 
-# Training A, stopped 0.3 s after the slope command (at the slope's end). A later stop lets the
-# object fall longer, and the fall amplifies what differs: the bridge's servoj targets come at the
-# tick rate (100 Hz), the simulator's own kToolRotation at its UR cycle (125 Hz); stopped at 0.9 s the
-# final angles are 98 deg through the bridge and 106 deg direct (the CSVs still match).
-scene=$SRC/scenes/stop/stop_train_a.yaml
-common=(--set experiment.duration_s=3)
+# Training A (519 g, deformable) or Training B (99 g, rigid: its slip is marginal), stopped 0.3 s
+# after the slope command (at the slope's end). A later stop lets the object fall longer, and the
+# fall amplifies what differs (the close 0 to 6 ms later).
+case $OBJECT in
+  train_a|train_b) scene=$SRC/scenes/stop/stop_$OBJECT.yaml ;;
+  *) echo "unknown object $OBJECT"; exit 2 ;;
+esac
 case $CONTROLLER in
   timed_stopper) params=(--controller timed_stopper --param close_after_s=0.3) ;;
   dpm_stopper)

@@ -54,7 +54,7 @@ fi
 case $CASE in
   drop_rtde) fault=(--fault-drop-rtde-at $fault_at); words="[Cc]onnection (closed|reset)|closed by peer" ;;
   malformed) fault=(--fault-malformed-at $fault_at); words="rtde" ;;
-  delay) fault=(--fault-delay-at $fault_at --fault-delay-cycles 20); words="at most 10 cycles, 100 ms, for the next state\): .*no data package within 0.100 s" ;;
+  delay) fault=(--fault-delay-at $fault_at --fault-delay-cycles 20); words="at most 10 cycles, 80 ms, for the next state\): .*no data package within 0.080 s" ;;
   gripper_gone) fault=(--fault-gripper-gone-at $fault_at); words="gripper" ;;
   tactile_stall) fault=(--fault-tactile-stall-at $fault_at); words="tactile: no fresh frame in 3 ticks" ;;
   protective_stop) fault=(--fault-protective-stop-at $fault_at); words="PROTECTIVE_STOP" ;;

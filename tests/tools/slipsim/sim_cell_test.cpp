@@ -35,7 +35,7 @@ TEST(SimCellTest, TheStatePackageIsTheSimulatedArmAtTickZero) {
   EXPECT_TRUE(cell.tactile_fresh());
 }
 
-TEST(SimCellTest, EachTickAdvancesOneControlPeriodAndCountsTheRequests) {
+TEST(SimCellTest, EachTickAdvancesToTheNextUrCycleAndCountsTheRequests) {
   SimCell cell(TrainB());
   cell.Connect();
   const std::array<double, 6> q = cell.ArmState(1).actual_q;
@@ -44,8 +44,13 @@ TEST(SimCellTest, EachTickAdvancesOneControlPeriodAndCountsTheRequests) {
   close.r_sp = 255;
   close.r_fr = 255;
   ASSERT_TRUE(cell.Tick(hw::UrMotion::kServoJ, q, true, close));
-  EXPECT_NEAR(cell.time(), 0.01, 1e-12);
+  // the episode need not start on a UR cycle: the first one comes within 8 ms, then one every 8 ms
+  const double first = cell.time();
+  EXPECT_GT(first, 0.0);
+  EXPECT_LE(first, 0.008 + 1e-12);
+  EXPECT_TRUE(cell.robot().rig().ArmCycleDue()) << "a cycle ends where the arm's servo takes its next target";
   ASSERT_TRUE(cell.Tick(hw::UrMotion::kHold, q, false, close));
+  EXPECT_NEAR(cell.time() - first, 0.008, 1e-12);
   const SimCellSummary s = cell.Summary();
   EXPECT_EQ(s.ticks, 2);
   EXPECT_EQ(s.motion_requests, 1u);
@@ -71,7 +76,9 @@ TEST(SimCellTest, AStopKeepsTheArmStoppedAndTheEndIsReported) {
   EXPECT_NEAR(cell.ArmState(0).actual_q[5], q[5] - 0.1, 1e-3);
   EXPECT_FALSE(s.failed);
   EXPECT_NEAR(s.duration, 0.2, 1e-9);
-  EXPECT_EQ(ticks + 1, 20);
+  EXPECT_EQ(ticks + 1, s.ticks);
+  EXPECT_GE(s.ticks, 25) << "0.2 s of 8 ms cycles (the last one cut at the episode's end)";
+  EXPECT_LE(s.ticks, 26);
   const std::string json = SimCellSummaryJson(s);
   EXPECT_NE(json.find("\"arm_stopped\": true"), std::string::npos) << json;
   EXPECT_NE(json.find("\"final_angle_deg\""), std::string::npos) << json;
