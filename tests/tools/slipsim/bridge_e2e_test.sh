@@ -29,6 +29,7 @@ case $OBJECT in
   train_a|train_b) scene=$SRC/scenes/stop/stop_$OBJECT.yaml ;;
   *) echo "unknown object $OBJECT"; exit 2 ;;
 esac
+common=(--set experiment.duration_s=3)
 case $CONTROLLER in
   timed_stopper) params=(--controller timed_stopper --param close_after_s=0.3) ;;
   dpm_stopper)
@@ -68,10 +69,23 @@ LATENCY_TICKS, AFTER_MOTION_DEG, EXACT_DEG = 1, 1.0, 1e-4
 moved = next((k for k, b in enumerate(bridge) if b["arm_command"] != "hold"), len(bridge))
 worst_tool = worst_same_tick = worst_before = 0.0
 worst_excess = {"estimate_deg": 0.0, "prediction_last_deg": 0.0}
+# the tool rotation on the ticks of each residue mod 4 (125 Hz cycles under 100 Hz ticks: one class
+# of ticks falls on a UR cycle, whose state package is the tick's own moment)
+worst_tool_class = [0.0] * 4
+later = {"phase": 0, "gripper_position": 0}  # ticks that match the window but not the same tick
 for k, (d, b) in enumerate(zip(direct, bridge)):
-    for key in ("t_s", "phase", "gripper_position"):
-        if d[key] != b[key]: bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
-    worst_tool = max(worst_tool, abs(float(d["tool_rotation_deg"]) - float(b["tool_rotation_deg"])))
+    if d["t_s"] != b["t_s"]: bad.append(f"row {k}: t_s {d['t_s']!r} direct, {b['t_s']!r} bridge")
+    window_rows = direct[max(0, k - LATENCY_TICKS):k + LATENCY_TICKS + 1]
+    if b["phase"] not in [r["phase"] for r in window_rows]:
+        bad.append(f"t {d['t_s']}: phase {b['phase']!r} bridge, direct around it {[r['phase'] for r in window_rows]}")
+    elif b["phase"] != d["phase"]: later["phase"] += 1
+    positions = [int(r["gripper_position"]) for r in window_rows]
+    if not min(positions) <= int(b["gripper_position"]) <= max(positions):
+        bad.append(f"t {d['t_s']}: gripper_position {b['gripper_position']} bridge, direct around it {positions}")
+    elif b["gripper_position"] != d["gripper_position"]: later["gripper_position"] += 1
+    tool = abs(float(d["tool_rotation_deg"]) - float(b["tool_rotation_deg"]))
+    worst_tool = max(worst_tool, tool)
+    worst_tool_class[k % 4] = max(worst_tool_class[k % 4], tool)
     for key in ("estimate_deg", "prediction_last_deg"):
         if (d[key] == "") != (b[key] == ""):
             bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
@@ -85,12 +99,15 @@ for k, (d, b) in enumerate(zip(direct, bridge)):
             window = [float(r[key]) for r in direct[max(0, k - LATENCY_TICKS):k + LATENCY_TICKS + 1] if r[key]]
             worst_excess[key] = max(worst_excess[key], min(window) - v, v - max(window))
 if worst_tool > 0.5: bad.append(f"tool rotation differs by {worst_tool:.3f} deg")
+if min(worst_tool_class) > EXACT_DEG:
+    bad.append(f"no class of ticks on a UR cycle has the direct run's tool rotation: {worst_tool_class}")
 if worst_before > EXACT_DEG: bad.append(f"before the arm moved the DPM's outputs differ by {worst_before:.4f} deg")
 for key, excess in worst_excess.items():
     if excess > AFTER_MOTION_DEG:
         bad.append(f"{key} leaves the direct run's {LATENCY_TICKS}-tick window by {excess:.2f} deg")
 print(f"csv: {len(bridge)} rows, the arm moves from t = {bridge[moved]['t_s'] if moved < len(bridge) else '-'} s; "
-      f"tool rotation within {worst_tool:.3f} deg; DPM outputs before that within {worst_before:.4f} deg, after it "
+      f"tool rotation within {worst_tool:.3f} deg, on the ticks at a UR cycle within {min(worst_tool_class):.4f} deg; "
+      f"phase {later['phase']} and gripper position {later['gripper_position']} ticks from a neighbour tick; DPM outputs before that within {worst_before:.4f} deg, after it "
       f"within the direct run's {LATENCY_TICKS}-tick window +{worst_excess['estimate_deg']:.2f} deg (estimate), "
       f"+{worst_excess['prediction_last_deg']:.2f} deg (last prediction); same tick within {worst_same_tick:.2f} deg"
       + ("" if not bad else "; " + "; ".join(bad[:5])))
