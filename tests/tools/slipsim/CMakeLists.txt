@@ -21,7 +21,8 @@ slip_add_test(slip_sim_cell_tests sim
   LIBS slip_scenario slip_sim slip_core nlohmann_json::nlohmann_json)
 
 # The hardware bridge end to end on loopback: `slipsim bridge --allow-motion` against `slipsim serve
-# --lock-step` (timed_stopper and dpm_stopper, compared with `slipsim run`), the faults, a dry run.
+# --lock-step` (timed_stopper and dpm_stopper on Training A and B, compared with `slipsim run`), the
+# faults, a dry run.
 add_executable(slip_write_test_dpm_model write_test_dpm_model.cpp)
 target_link_libraries(slip_write_test_dpm_model PRIVATE slip_dpm slip_controllers slip_options)
 foreach(controller timed_stopper dpm_stopper)
@@ -29,6 +30,11 @@ foreach(controller timed_stopper dpm_stopper)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_e2e_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR}
       $<TARGET_FILE:slip_write_test_dpm_model> ${controller})
   set_tests_properties(slipsim_bridge_e2e_${controller} PROPERTIES LABELS scene TIMEOUT 300)
+  # Training B: the marginal slip, where a different arm path shows first
+  add_test(NAME slipsim_bridge_e2e_${controller}_train_b
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_e2e_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR}
+      $<TARGET_FILE:slip_write_test_dpm_model> ${controller} modbus train_b)
+  set_tests_properties(slipsim_bridge_e2e_${controller}_train_b PROPERTIES LABELS scene TIMEOUT 300)
 endforeach()
 add_test(NAME slipsim_bridge_e2e_timed_stopper_urcap
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_e2e_test.sh ${SLIPSIM} ${CMAKE_SOURCE_DIR}
