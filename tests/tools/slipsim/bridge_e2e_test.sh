@@ -8,12 +8,16 @@
 #   in its own tick;
 # - from then on, within the latency of the UR cycle. serve streams every UR cycle (a CB3: 125 Hz),
 #   the bridge ticks at 100 Hz on the first state package at or after each tick's time and steps the
-#   tool rotation servo once per package, so the arm takes the same targets at the same UR cycles as
-#   the simulator's own drive. What is later: the tick's arm state is that package's (0 to 6 ms after
-#   the tick) and the gripper's request reaches the gripper at that package's cycle (0 to 6 ms after
-#   the tick, where the simulator applies it at the tick). So each bridge value lies within the
-#   direct run's values of the ticks before, at and after it, give or take 1 deg (the object's slip
-#   follows the slightly later close), and the tool rotation within 0.5 deg.
+#   tool rotation servo once per package, so the arm takes the same servoj targets at the same UR
+#   cycles as the simulator's own drive: on the ticks that fall on a UR cycle (one in four) the tool
+#   rotation equals the direct run's to the CSV's 1e-4 deg. What the bridge adds: the tick's arm
+#   state and gripper status are that package's, 0 to 6 ms after the tick (on the slope the tool
+#   rotation is up to 0.4 deg ahead), and the gripper request reaches the gripper at that package's
+#   cycle, 0 to 6 ms after the tick. So a phase that waits on the tool rotation (the slope's end) or
+#   on the gripper may change a tick earlier, and the close with it: phase and gripper position
+#   each equal the direct run's value of the tick before, at or after; the DPM's estimate and last
+#   prediction lie within the direct run's values of those ticks, give or take 1 deg; the tool
+#   rotation within 0.5 deg.
 # Usage: bridge_e2e_test.sh SLIPSIM SOURCE_DIR MODEL_WRITER CONTROLLER (timed_stopper | dpm_stopper)
 #        [GRIPPER: modbus (default) | urcap] [OBJECT: train_a (default) | train_b]
 set -u
