@@ -180,8 +180,9 @@ struct UrArmLink::Impl {
 
 UrArmLink::UrArmLink(UrArmLinkConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {
   const UrArmLinkConfig& c = impl_->config;
-  impl_->params = UrControlProgramParams{c.servoj_time_s, c.lookahead_time_s, c.servoj_gain, c.stop_deceleration,
-                                         c.watchdog_cycles, c.register_base};
+  // servoj t 0 = the controller's control period, known at Connect; checked here as a CB3's
+  impl_->params = UrControlProgramParams{c.servoj_time_s > 0.0 ? c.servoj_time_s : 1.0 / 125.0, c.lookahead_time_s,
+                                         c.servoj_gain, c.stop_deceleration, c.watchdog_cycles, c.register_base};
   ValidateUrControlProgramParams(impl_->params);
   if (c.host.empty()) throw HardwareError("ur arm: no robot host given");
   if (c.frequency_hz < 0.0) throw HardwareError("ur arm " + c.host + ": frequency_hz must be >= 0");
@@ -213,6 +214,7 @@ void UrArmLink::Connect() {
   // the program counts control cycles; the bridge changes the counter once per state package
   s.params.watchdog_cycles = s.config.watchdog_cycles * divider;
   s.granted_hz = max_hz / divider;
+  if (s.config.servoj_time_s == 0.0) s.params.servoj_time_s = 1.0 / max_hz;
   const std::string base = std::to_string(s.config.register_base + kUrStateRegister);
   s.rtde.SetupOutputs({"timestamp", "actual_q", "actual_qd", "target_q", "actual_TCP_pose", "robot_mode",
                        "safety_mode", "runtime_state", "speed_scaling", "output_int_register_" + base},

@@ -23,7 +23,9 @@ struct UrArmLinkConfig {
   /// releases brakes or sends motion (SendMotion counts what it would have sent).
   bool allow_motion = false;
   double frequency_hz = 125.0;         ///< [Hz] requested RTDE output rate; 0 = the controller's maximum
-  double servoj_time_s = 0.008;        ///< [s] servoj t: one CB3 control period
+  /// [s] servoj t; 0: one control period of the controller (8 ms on a CB3, 2 ms on an e-Series),
+  /// the period the bridge's targets come at when it streams every cycle
+  double servoj_time_s = 0.0;
   double lookahead_time_s = 0.1;       ///< [s] servoj lookahead_time, 0.03..0.2
   double servoj_gain = 300.0;          ///< [-] servoj gain, 100..2000
   double stop_deceleration = 4.0;      ///< [rad/s^2] stopj deceleration for kStop and the watchdog

@@ -190,6 +190,36 @@ TEST_F(UrArmLinkTest, MotionPowersOnUploadsTheProgramAndServos) {
   EXPECT_EQ(link.motion_commands_sent(), 30u);
 }
 
+TEST_F(UrArmLinkTest, ServojTimeIsTheControllersControlPeriod) {
+  // servoj t left 0: an e-Series (500 Hz) gets 2 ms, the period its targets come at
+  loop_.reset();
+  server_->Stop();
+  UrSimServerConfig e;
+  e.rtde_port = e.primary_port = e.secondary_port = e.dashboard_port = 0;
+  e.frequency_hz = 500.0;
+  e.version = UrControllerVersion{5, 11, 8, 112059};
+  e.log = [](const std::string&) {};
+  server_ = std::make_unique<UrSimServer>(e);
+  server_->Start();
+  loop_ = std::make_unique<SimLoop>(*server_);
+  UrArmLinkConfig c = LinkConfig(true);
+  c.frequency_hz = 0.0;
+  UrArmLink link(c);
+  link.Connect();
+  EXPECT_DOUBLE_EQ(link.frequency_hz(), 500.0);
+  UrArmState s;
+  const std::array<double, 6> q{0.0, -1.5, 1.2, -1.0, 0.1, 0.0};
+  for (int i = 0; i < 100 && server_->counters().motion_commands_executed == 0; ++i) {
+    ASSERT_TRUE(link.WaitState(s, 1.0)) << link.failure_reason();
+    ASSERT_TRUE(link.SendMotion(UrMotion::kServoJ, q)) << link.failure_reason();
+  }
+  double t = 0.0;
+  for (const UrProgramStep& step : loop_->steps()) {
+    if (step.motion == UrMotion::kServoJ) t = step.servoj_time_s;
+  }
+  EXPECT_DOUBLE_EQ(t, 0.002);
+}
+
 TEST_F(UrArmLinkTest, TheSteadyPathDoesNotAllocate) {
   UrArmLink link(LinkConfig(true));
   link.Connect();
