@@ -6,25 +6,33 @@
 # - the DPM's estimate and last prediction equal (to the CSV's 1e-4 deg) until the arm first moves:
 #   every tactile frame, the open-gripper baseline included, reaches the controller unchanged, once,
 #   in its own tick;
-# - from then on the latency is one tick (10 ms): the bridge's servoj target goes out at the end of
-#   a tick and the served arm steps to it during the next RTDE cycle, where the simulator's own drive
-#   interpolates it within the tick at its UR cycle (8 ms). So each bridge value lies within the
-#   direct run's values of the ticks before, at and after it, give or take 1 deg (the object's slip
-#   follows the slightly different arm path; measured on Training A: estimate 0.26 deg, the
-#   prediction 0.5 s ahead 0.82 deg), and the tool rotation within 0.5 deg.
+# - from then on, within the latency of the UR cycle. serve streams every UR cycle (a CB3: 125 Hz),
+#   the bridge ticks at 100 Hz on the first state package at or after each tick's time and steps the
+#   tool rotation servo once per package, so the arm takes the same servoj targets at the same UR
+#   cycles as the simulator's own drive: on the ticks that fall on a UR cycle (one in four) the tool
+#   rotation equals the direct run's to the CSV's 1e-4 deg. What the bridge adds: the tick's arm
+#   state and gripper status are that package's, 0 to 6 ms after the tick (on the slope the tool
+#   rotation is up to 0.4 deg ahead), and the gripper request reaches the gripper at that package's
+#   cycle, 0 to 6 ms after the tick. So a phase that waits on the tool rotation (the slope's end) or
+#   on the gripper may change a tick earlier, and the close with it: phase and gripper position
+#   each equal the direct run's value of the tick before, at or after; the DPM's estimate and last
+#   prediction lie within the direct run's values of those ticks, give or take 1 deg; the tool
+#   rotation within 0.5 deg.
 # Usage: bridge_e2e_test.sh SLIPSIM SOURCE_DIR MODEL_WRITER CONTROLLER (timed_stopper | dpm_stopper)
-#        [GRIPPER: modbus (default) | urcap]
+#        [GRIPPER: modbus (default) | urcap] [OBJECT: train_a (default) | train_b]
 set -u
-SLIPSIM=$1 SRC=$2 MODEL_WRITER=$3 CONTROLLER=$4 GRIPPER=${5:-modbus}
+SLIPSIM=$1 SRC=$2 MODEL_WRITER=$3 CONTROLLER=$4 GRIPPER=${5:-modbus} OBJECT=${6:-train_a}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 source "$(dirname "$0")/bridge_test_lib.sh"
 
-# Training A, stopped 0.3 s after the slope command (at the slope's end). A later stop lets the
-# object fall longer, and the fall amplifies what differs: the bridge's servoj targets come at the
-# tick rate (100 Hz), the simulator's own kToolRotation at its UR cycle (125 Hz); stopped at 0.9 s the
-# final angles are 98 deg through the bridge and 106 deg direct (the CSVs still match).
-scene=$SRC/scenes/stop/stop_train_a.yaml
+# Training A (519 g, deformable) or Training B (99 g, rigid: its slip is marginal), stopped 0.3 s
+# after the slope command (at the slope's end). A later stop lets the object fall longer, and the
+# fall amplifies what differs (the close 0 to 6 ms later).
+case $OBJECT in
+  train_a|train_b) scene=$SRC/scenes/stop/stop_$OBJECT.yaml ;;
+  *) echo "unknown object $OBJECT"; exit 2 ;;
+esac
 common=(--set experiment.duration_s=3)
 case $CONTROLLER in
   timed_stopper) params=(--controller timed_stopper --param close_after_s=0.3) ;;
@@ -65,10 +73,23 @@ LATENCY_TICKS, AFTER_MOTION_DEG, EXACT_DEG = 1, 1.0, 1e-4
 moved = next((k for k, b in enumerate(bridge) if b["arm_command"] != "hold"), len(bridge))
 worst_tool = worst_same_tick = worst_before = 0.0
 worst_excess = {"estimate_deg": 0.0, "prediction_last_deg": 0.0}
+# the tool rotation on the ticks of each residue mod 4 (125 Hz cycles under 100 Hz ticks: one class
+# of ticks falls on a UR cycle, whose state package is the tick's own moment)
+worst_tool_class = [0.0] * 4
+later = {"phase": 0, "gripper_position": 0}  # ticks that match the window but not the same tick
 for k, (d, b) in enumerate(zip(direct, bridge)):
-    for key in ("t_s", "phase", "gripper_position"):
-        if d[key] != b[key]: bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
-    worst_tool = max(worst_tool, abs(float(d["tool_rotation_deg"]) - float(b["tool_rotation_deg"])))
+    if d["t_s"] != b["t_s"]: bad.append(f"row {k}: t_s {d['t_s']!r} direct, {b['t_s']!r} bridge")
+    window_rows = direct[max(0, k - LATENCY_TICKS):k + LATENCY_TICKS + 1]
+    if b["phase"] not in [r["phase"] for r in window_rows]:
+        bad.append(f"t {d['t_s']}: phase {b['phase']!r} bridge, direct around it {[r['phase'] for r in window_rows]}")
+    elif b["phase"] != d["phase"]: later["phase"] += 1
+    positions = [int(r["gripper_position"]) for r in window_rows]
+    if not min(positions) <= int(b["gripper_position"]) <= max(positions):
+        bad.append(f"t {d['t_s']}: gripper_position {b['gripper_position']} bridge, direct around it {positions}")
+    elif b["gripper_position"] != d["gripper_position"]: later["gripper_position"] += 1
+    tool = abs(float(d["tool_rotation_deg"]) - float(b["tool_rotation_deg"]))
+    worst_tool = max(worst_tool, tool)
+    worst_tool_class[k % 4] = max(worst_tool_class[k % 4], tool)
     for key in ("estimate_deg", "prediction_last_deg"):
         if (d[key] == "") != (b[key] == ""):
             bad.append(f"t {d['t_s']}: {key} {d[key]!r} direct, {b[key]!r} bridge")
@@ -82,12 +103,15 @@ for k, (d, b) in enumerate(zip(direct, bridge)):
             window = [float(r[key]) for r in direct[max(0, k - LATENCY_TICKS):k + LATENCY_TICKS + 1] if r[key]]
             worst_excess[key] = max(worst_excess[key], min(window) - v, v - max(window))
 if worst_tool > 0.5: bad.append(f"tool rotation differs by {worst_tool:.3f} deg")
+if min(worst_tool_class) > EXACT_DEG:
+    bad.append(f"no class of ticks on a UR cycle has the direct run's tool rotation: {worst_tool_class}")
 if worst_before > EXACT_DEG: bad.append(f"before the arm moved the DPM's outputs differ by {worst_before:.4f} deg")
 for key, excess in worst_excess.items():
     if excess > AFTER_MOTION_DEG:
         bad.append(f"{key} leaves the direct run's {LATENCY_TICKS}-tick window by {excess:.2f} deg")
 print(f"csv: {len(bridge)} rows, the arm moves from t = {bridge[moved]['t_s'] if moved < len(bridge) else '-'} s; "
-      f"tool rotation within {worst_tool:.3f} deg; DPM outputs before that within {worst_before:.4f} deg, after it "
+      f"tool rotation within {worst_tool:.3f} deg, on the ticks at a UR cycle within {min(worst_tool_class):.4f} deg; "
+      f"phase {later['phase']} and gripper position {later['gripper_position']} ticks from a neighbour tick; DPM outputs before that within {worst_before:.4f} deg, after it "
       f"within the direct run's {LATENCY_TICKS}-tick window +{worst_excess['estimate_deg']:.2f} deg (estimate), "
       f"+{worst_excess['prediction_last_deg']:.2f} deg (last prediction); same tick within {worst_same_tick:.2f} deg"
       + ("" if not bad else "; " + "; ".join(bad[:5])))
