@@ -7,6 +7,7 @@ add_library(slip_sim
   grasp_angle_sensor.cpp
   mesh_loader.cpp
   model_assembly.cpp
+  multibody_contact_solver.cpp
   object_defaults.cpp
   palm_clearance.cpp
   pad_compliance.cpp

@@ -7,6 +7,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/sim/internal/bullet_bodies.h"
+#include "engine/sim/internal/multibody_contact_solver.h"
 
 namespace slip::internal {
 
@@ -116,8 +117,9 @@ ContactMaterial GroupMaterial(const BulletBody& body, const BodyGroup& group) {
 void ApplyMaterial(btCollisionObject& object, const ContactMaterial& m) {
   object.setFriction(m.lateral_friction);
   object.setSpinningFriction(m.spinning_friction);
-  // rigid-rigid contacts only solve spinning friction with a non-zero rolling friction (Bullet #4188)
-  object.setRollingFriction(m.rolling_friction > 0.0 ? m.rolling_friction : 1e-9);
+  // rigid-rigid contacts only solve spinning friction with a non-zero rolling friction (Bullet #4188);
+  // the multibody contact solver drops the placeholder again where it would only add rows
+  object.setRollingFriction(m.rolling_friction > 0.0 ? m.rolling_friction : kRollingFrictionPlaceholder);
   object.setRestitution(m.restitution);
   if (m.contact_stiffness > 0.0) object.setContactStiffnessAndDamping(m.contact_stiffness, m.contact_damping);
   object.setCollisionFlags(object.getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);

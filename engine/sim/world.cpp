@@ -10,6 +10,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/sim/internal/bullet_bodies.h"
+#include "engine/sim/internal/multibody_contact_solver.h"
 
 namespace slip {
 
@@ -34,7 +35,7 @@ struct World::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  internal::MultiBodyContactSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   std::vector<std::unique_ptr<BulletBody>> bodies;
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
