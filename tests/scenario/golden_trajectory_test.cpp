@@ -27,9 +27,9 @@ namespace slip {
 namespace {
 
 // scenes/basics/basics_arm_hold.yaml, its whole 2 s (re-pin: see the top of this file)
-constexpr std::uint64_t kArmHoldHash = 0x4c48bf6c0dc64c8full;
+constexpr std::uint64_t kArmHoldHash = 0x5627eaaa664c0102ull;
 // scenes/slip/slip_train_b.yaml with 3 s of free slip after the slope (re-pin: see the top of this file)
-constexpr std::uint64_t kSlipTrainBHash = 0xff9eb7bcd77c8dadull;
+constexpr std::uint64_t kSlipTrainBHash = 0xf59ed8f0022a0ecfull;
 
 std::string Hex(std::uint64_t v) {
   std::ostringstream out;
