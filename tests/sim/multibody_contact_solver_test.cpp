@@ -1,0 +1,72 @@
+// The world's contact solver on multibody contacts: a real rolling friction still holds a ball on
+// a slope (its rows stay), and without one the ball rolls on a multibody table as it does on the
+// static ground, whose rigid-rigid contact keeps Bullet's own rows (the placeholder rolling
+// friction adds no resistance on either).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "engine/sim/urdf_loader.h"
+#include "engine/sim/world.h"
+#include "tests/support/inline_urdf.h"
+
+namespace slip {
+namespace {
+
+constexpr double kRadius = 0.02;   // [m]
+constexpr double kSlope = 0.05;    // tan of the slope [-]
+constexpr double kTopZ = 0.01;     // the table's top surface [m]
+
+// a fixed-base multibody whose one link (on a servo-held slide) is the table top, so the ball's
+// contact is a multibody contact
+int AddTable(World& world) {
+  const std::string xml =
+      "<robot name=\"table\"><link name=\"base\"/>"
+      "<joint name=\"lift\" type=\"prismatic\"><parent link=\"base\"/><child link=\"top\"/><axis xyz=\"0 0 1\"/>"
+      "<limit lower=\"-0.01\" upper=\"0.01\" effort=\"1000\" velocity=\"1\"/></joint>"
+      "<link name=\"top\">" + testing::Inertial(5.0, "0 0 0", 0.1, 0.1, 0.1) +
+      "<collision><geometry><box size=\"1.0 0.4 0.02\"/></geometry></collision></link></robot>";
+  const int id = world.AddModel(LoadUrdfString(xml, "table.urdf"), Eigen::Isometry3d::Identity());
+  JointServoCommand hold;
+  hold.position = 0.0;
+  hold.max_effort = 1000.0;
+  world.SetJointServo(id, 0, hold);
+  return id;
+}
+
+// the ball's travel along the slope after `seconds`, on the multibody table or on the ground [m]
+double BallTravel(double rolling_friction, double seconds, bool on_table) {
+  WorldConfig config;
+  const double g = 9.81, a = std::atan(kSlope);
+  config.gravity = Eigen::Vector3d(g * std::sin(a), 0.0, -g * std::cos(a));  // the slope, tilted into gravity
+  World world(config);
+  if (on_table) AddTable(world);
+  else world.AddGroundPlane(kTopZ);
+  auto ball = std::make_shared<RobotModel>(*LoadUrdfString(testing::SphereUrdf(0.1, kRadius), "ball.urdf"));
+  ball->links[ball->root].material.rolling_friction = rolling_friction;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.0, 0.0, kTopZ + kRadius);
+  const int id = world.AddModel(ball, X);
+  const double x0 = world.LinkPose(id, 0).translation().x();
+  const int steps = static_cast<int>(std::lround(seconds / config.dt));
+  for (int i = 0; i < steps; ++i) EXPECT_EQ(world.Step(), StepStatus::kOk);
+  return world.LinkPose(id, 0).translation().x() - x0;
+}
+
+TEST(MultibodyContactSolverTest, RealRollingFrictionHoldsTheBallOnTheSlope) {
+  // combined rolling length r mu_table = 0.004 x 0.5 = 2 mm: it holds while tan(slope) < 2 mm / R = 0.1
+  EXPECT_LT(std::abs(BallTravel(0.004, 0.5, true)), 1e-3);
+  EXPECT_LT(std::abs(BallTravel(0.004, 0.5, false)), 1e-3);
+}
+
+TEST(MultibodyContactSolverTest, WithoutRollingFrictionTheBallRollsOnTheTableAsOnTheGround) {
+  const double on_ground = BallTravel(0.0, 0.5, false);
+  EXPECT_GT(on_ground, 0.03);  // it rolls: about 4 to 6 cm in 0.5 s down a 5 % slope
+  EXPECT_NEAR(BallTravel(0.0, 0.5, true), on_ground, 0.01 * on_ground);
+}
+
+}  // namespace
+}  // namespace slip
