@@ -8,6 +8,7 @@ add_library(slip_sim
   mesh_loader.cpp
   model_source_files.cpp
   model_assembly.cpp
+  multibody_contact_solver.cpp
   object_defaults.cpp
   palm_clearance.cpp
   pad_compliance.cpp
