@@ -27,7 +27,7 @@ HoldOrientationConfig HoldOrientationFromParams(const ControllerParams& p) {
   c.ki = p.Number("ki_units_per_deg_s", c.ki, 0.0, 100.0);
   c.deadband = p.Number("deadband_deg", c.deadband / kDeg, 0.0, 30.0) * kDeg;
   c.error_limit = p.Number("error_limit_deg", c.error_limit / kDeg, 0.1, 90.0) * kDeg;
-  c.tighten_units = p.Integer("tighten_units", c.tighten_units, 0, 60);
+  c.tighten_units = p.Integer("tighten_units", c.catch_units, 0, 60);
   c.loosen_units = p.Integer("loosen_units", c.loosen_units, 0, 60);
   c.trust_max = p.Number("trust_max_deg", c.trust_max / kDeg, 0.0, 180.0) * kDeg;
   c.rate_gain = p.Number("rate_gain_per_s", c.rate_gain, 0.0, 100.0);

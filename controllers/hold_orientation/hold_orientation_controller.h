@@ -35,7 +35,10 @@ struct HoldOrientationConfig {
   double ki = 1.5;                           // [units/(deg s)]
   double deadband = 0.0;                     // [rad] errors within it count as zero (DPM noise)
   double error_limit = 6.0 * M_PI / 180.0;   // [rad] errors are clipped to +-this (the DPM's outliers)
-  int tighten_units = 4;                     // [units] the law stays within opening - loosen .. + tighten
+  int tighten_units = 3;                     // [units] the law stays within opening - loosen .. + tighten;
+                                             // by default catch_units: a grip that stops the falling
+                                             // object also holds it, and a firmer one (+4 on Training B:
+                                             // 36 N against its 3.6 N) presses images the DPM never saw
   int loosen_units = 1;                      // (a few units looser and the pads lose the object)
   double trust_max = 85.0 * M_PI / 180.0;    // [rad] in-hand estimates above it are not trusted to loosen
                                              // (the DPM underreads past ~95 deg, which would loosen more)

@@ -4,7 +4,7 @@ description: >
   Dynamic experiment (a) of the paper (Fig. 4, top): Training B is grasped, opened by its grid-searched opening (assets/calibration)
   and given the 10 deg slope; it slips until the DPM-estimated world tilt reaches 30 deg, is caught
   there, then the wrist turns back by 92 deg at a nominal 20 deg/s (slower when the object lags, faster
-  when it runs ahead) while the grip (the position register, -1..+4 units around the opening) is loosened
+  when it runs ahead) while the grip (the position register, -1..+3 units around the opening) is loosened
   and tightened so that slip keeps the object's world orientation (the DPM's in-hand angle + the tool
   rotation from the TCP pose). Metric: max_orientation_drift_deg
   from the start of the hold. Try --set controller.params.estimator=oracle for the ground-truth baseline.

@@ -101,4 +101,31 @@ Eigen::Matrix3d BoxInertia(double mass, const Eigen::Vector3d& size) {
       .asDiagonal();
 }
 
+UrdfRobot MeshObjectUrdf(const std::string& id, const UrdfInertial& inertial, const Eigen::Vector4d& rgba,
+                         double grasp_below_com) {
+  UrdfRobot robot;
+  robot.name = id;
+  UrdfLink body;
+  body.name = "body";
+  body.inertial = inertial;
+  UrdfShape visual;
+  visual.geometry.filename = "meshes/" + id + "_visual.obj";
+  visual.material = UrdfMaterial{id + "_colour", rgba};
+  body.visuals = {visual};
+  UrdfShape collision;
+  collision.geometry.filename = "meshes/" + id + "_collision.stl";
+  body.collisions = {collision};
+  UrdfLink grasp;
+  grasp.name = "grasp";
+  robot.links = {body, grasp};
+  UrdfJoint joint;
+  joint.name = "grasp_joint";
+  joint.type = "fixed";
+  joint.parent = "body";
+  joint.child = "grasp";
+  joint.origin.xyz = Eigen::Vector3d(0.0, 0.0, -grasp_below_com);
+  robot.joints = {joint};
+  return robot;
+}
+
 }  // namespace slip::asset_gen

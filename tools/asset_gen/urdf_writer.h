@@ -69,6 +69,12 @@ struct UrdfRobot {
 /// The complete URDF document.
 std::string WriteUrdf(const UrdfRobot& robot);
 
+/// A generated object: link `body` (origin at the COM, `inertial`) drawn by meshes/ID_visual.obj in
+/// `rgba` and colliding through meshes/ID_collision.stl, and a `grasp` frame fixed `grasp_below_com`
+/// [m] below the origin along -z. `name` = `id`; the header comment is the caller's.
+UrdfRobot MeshObjectUrdf(const std::string& id, const UrdfInertial& inertial, const Eigen::Vector4d& rgba,
+                         double grasp_below_com);
+
 /// Solid-cylinder inertia about its centre, axis along z: ixx = iyy = m(3r^2+l^2)/12,
 /// izz = m r^2/2 [kg m^2].
 Eigen::Matrix3d CylinderInertia(double mass, double radius, double length);

@@ -90,6 +90,22 @@ TEST(HoldOrientationTest, TightensWhenTheObjectFallsAheadAndLoosensWhenDragged) 
   EXPECT_GE(run.position_, 145 - 4);                          // never outside the regulation band
 }
 
+TEST(HoldOrientationTest, HoldsNoFirmerThanTheCatchUnlessAsked) {
+  // the object far ahead for a long time: the integral saturates at the top of the band, which is
+  // the catch grip (opening + catch_units) unless tighten_units says otherwise
+  SyntheticRun run;
+  ASSERT_TRUE(run.RunUntil(ControllerPhase::kCatch, 25.0 * kDeg));
+  ASSERT_TRUE(run.RunUntil(ControllerPhase::kHold, 20.0 * kDeg));
+  for (int i = 0; i < 200; ++i) run.Tick(60.0 * kDeg - run.obs_.tool_rotation);
+  EXPECT_EQ(run.position_, 145 + 3);
+  ControllerParams p;
+  p.Set("estimator", "oracle");
+  p.Set("catch_units", "2");
+  EXPECT_EQ(HoldOrientationFromParams(p).tighten_units, 2);
+  p.Set("tighten_units", "5");
+  EXPECT_EQ(HoldOrientationFromParams(p).tighten_units, 5);
+}
+
 TEST(HoldOrientationTest, ReadsTheOracleOnlyWhenAsked) {
   ControllerParams p;
   p.Set("estimator", "oracle");
