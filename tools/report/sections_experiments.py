@@ -165,9 +165,11 @@ def _dynamic(page, results, figures):
                      fmt(r["max_tool_rotation_deg"], 1), fmt(r.get("max_orientation_drift_deg"), 1),
                      fmt(r["real_time_factor"], 1)])
         if "keep_orientation" in stem:
+            # drift and turn both count from the start of the hold (the slope's 10 deg come before it)
+            turn = r.get("orientation_turn_deg", r["max_tool_rotation_deg"])
             checks.append(["keep-orientation: world orientation within 10 deg while the wrist turns >= 90 deg",
-                           f"drift {r['max_orientation_drift_deg']:.1f} deg over {r['max_tool_rotation_deg']:.0f} deg",
-                           verdict(r["max_orientation_drift_deg"] <= 10 and r["max_tool_rotation_deg"] >= 90)])
+                           f"drift {r['max_orientation_drift_deg']:.1f} deg while the wrist turned {turn:.1f} deg",
+                           verdict(r["max_orientation_drift_deg"] <= 10 and turn >= 90)])
         if "centrifugal" in stem:
             checks.append(["centrifugal: final angle within 10 deg of the 90 deg target",
                            f"{r['final_angle_deg']:.1f} deg, tool rotation {r['max_tool_rotation_deg']:.1f} deg",

@@ -73,7 +73,6 @@ nlohmann::json RunCase(const BenchCase& b, const BenchOptions& o) {
   j["missed_deadlines"] = DeadlinesJson(m.deadlines);
   j["physics_share"] = m.wall_seconds > 0.0 ? std::max(0.0, 1.0 - controller_seconds / m.wall_seconds) : 0.0;
   nlohmann::json r = ExperimentMetricsJson(m);
-  r["orientation_turn_deg"] = m.orientation_turn * kRadToDeg;
   r["final_phase"] = e.record().empty() ? "" : ControllerPhaseName(e.record().back().phase);
   j["results"] = r;
   return j;

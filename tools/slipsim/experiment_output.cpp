@@ -35,6 +35,7 @@ nlohmann::json ExperimentMetricsJson(const ExperimentMetrics& m) {
                    {"stop_time_s", m.stop_time},
                    {"max_tool_rotation_deg", m.max_tool_rotation * kRadToDeg},
                    {"max_orientation_drift_deg", m.max_orientation_drift * kRadToDeg},
+                   {"orientation_turn_deg", m.orientation_turn * kRadToDeg},
                    {"ticks", m.ticks},
                    {"step_latency_p50_us", m.step_latency.p50 * 1e6},
                    {"step_latency_p99_us", m.step_latency.p99 * 1e6},

@@ -3,9 +3,9 @@
 # --lock-step` (same scene and seed) ends within 3 deg of `slipsim run` of the scene, and its CSV
 # equals the direct run's within the latency the bridge adds:
 # - same ticks, phases and gripper positions;
-# - the DPM's estimate and last prediction equal (to the CSV's 1e-4 deg) until the arm first moves:
-#   every tactile frame, the open-gripper baseline included, reaches the controller unchanged, once,
-#   in its own tick;
+# - the DPM's estimate and last prediction equal (to the CSV's 1e-4 deg) until the arm first moves or
+#   the gripper gets its second request (serve starts the physics at the first): every tactile frame,
+#   the open-gripper baseline included, reaches the controller unchanged, once, in its own tick;
 # - from then on, within the latency of the UR cycle. serve streams every UR cycle (a CB3: 125 Hz),
 #   the bridge ticks at 100 Hz on the first state package at or after each tick's time and steps the
 #   tool rotation servo once per package, so the arm takes the same servoj targets at the same UR
@@ -70,7 +70,11 @@ bridge = list(csv.DictReader(open(sys.argv[2])))
 bad = []
 if len(direct) != len(bridge): bad.append(f"{len(direct)} direct rows, {len(bridge)} bridge rows")
 LATENCY_TICKS, AFTER_MOTION_DEG, EXACT_DEG = 1, 1.0, 1e-4
-moved = next((k for k, b in enumerate(bridge) if b["arm_command"] != "hold"), len(bridge))
+# exact until the first command that reaches the simulator at a UR cycle after its tick: the arm's
+# first motion, or a gripper request after the first (serve starts the physics at the first command)
+requests = [k for k, b in enumerate(bridge) if b["gripper_request"]]
+moved = min(next((k for k, b in enumerate(bridge) if b["arm_command"] != "hold"), len(bridge)),
+            requests[1] if len(requests) > 1 else len(bridge))
 worst_tool = worst_same_tick = worst_before = 0.0
 worst_excess = {"estimate_deg": 0.0, "prediction_last_deg": 0.0}
 # the tool rotation on the ticks of each residue mod 4 (125 Hz cycles under 100 Hz ticks: one class
@@ -105,11 +109,11 @@ for k, (d, b) in enumerate(zip(direct, bridge)):
 if worst_tool > 0.5: bad.append(f"tool rotation differs by {worst_tool:.3f} deg")
 if min(worst_tool_class) > EXACT_DEG:
     bad.append(f"no class of ticks on a UR cycle has the direct run's tool rotation: {worst_tool_class}")
-if worst_before > EXACT_DEG: bad.append(f"before the arm moved the DPM's outputs differ by {worst_before:.4f} deg")
+if worst_before > EXACT_DEG: bad.append(f"before the first latent command the DPM's outputs differ by {worst_before:.4f} deg")
 for key, excess in worst_excess.items():
     if excess > AFTER_MOTION_DEG:
         bad.append(f"{key} leaves the direct run's {LATENCY_TICKS}-tick window by {excess:.2f} deg")
-print(f"csv: {len(bridge)} rows, the arm moves from t = {bridge[moved]['t_s'] if moved < len(bridge) else '-'} s; "
+print(f"csv: {len(bridge)} rows, the first latent command at t = {bridge[moved]['t_s'] if moved < len(bridge) else '-'} s; "
       f"tool rotation within {worst_tool:.3f} deg, on the ticks at a UR cycle within {min(worst_tool_class):.4f} deg; "
       f"phase {later['phase']} and gripper position {later['gripper_position']} ticks from a neighbour tick; DPM outputs before that within {worst_before:.4f} deg, after it "
       f"within the direct run's {LATENCY_TICKS}-tick window +{worst_excess['estimate_deg']:.2f} deg (estimate), "
