@@ -7,25 +7,25 @@ openings:
   provenance:
     source: slipsim gridsearch --object ID
     seed: 1
-    commit: 56a2fde
-    date: 2026-12-17T11:31:22Z
+    commit: ef7cd1b-dirty
+    date: 2026-12-23T16:12:39Z
   objects:
     train_a: {open_units: 3, time_to_90_s: 1.75, time_to_180_s: null}
     train_b: {open_units: 5, time_to_90_s: 2.42, time_to_180_s: null}
     object_3: {open_units: 6, time_to_90_s: 1.63, time_to_180_s: 4.78}
-    object_4: {open_units: 9, time_to_90_s: 1.92, time_to_180_s: 5.14}
+    object_4: {open_units: 9, time_to_90_s: 1.93, time_to_180_s: 5.15}
     object_5: {open_units: 4, time_to_90_s: 2.6, time_to_180_s: null}
     object_6: {open_units: 9, time_to_90_s: 2.15, time_to_180_s: 6.6}
     object_7: {open_units: 3, time_to_90_s: 2.05, time_to_180_s: null}
-    object_8: {open_units: 7, time_to_90_s: 1.55, time_to_180_s: 4.41}
+    object_8: {open_units: 7, time_to_90_s: 1.54, time_to_180_s: 4.39}
 lookahead:
   # the dpm_stopper's l (close when the prediction v[l] reaches the target): the l with the smallest
   # mean |offset| over the training objects in the sweep l = 0..19
-  dpm_stopper: 5
+  dpm_stopper: 3
   chosen_on: [train_a, train_b]
   trials: 3
   provenance:
     source: slipsim evaluate --lookahead-sweep --objects train_a,train_b --trials 3 --target-deg 90
     seed: 1
-    commit: 56a2fde
-    date: 2026-12-17T11:31:22Z
+    commit: ef7cd1b-dirty
+    date: 2026-12-23T16:12:39Z

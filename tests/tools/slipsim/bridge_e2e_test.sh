@@ -16,7 +16,8 @@
 #   cycle, 0 to 6 ms after the tick. So a phase that waits on the tool rotation (the slope's end) or
 #   on the gripper may change a tick earlier, and the close with it: phase and gripper position
 #   each equal the direct run's value of the tick before, at or after; the DPM's estimate and last
-#   prediction lie within the direct run's values of those ticks, give or take 1 deg; the tool
+#   prediction lie within the direct run's values of those ticks, give or take 1 deg plus the gap
+#   between the two runs' final angles (the DPM reads the object where the latency left it); the tool
 #   rotation within 0.5 deg.
 # Usage: bridge_e2e_test.sh SLIPSIM SOURCE_DIR MODEL_WRITER CONTROLLER (timed_stopper | dpm_stopper)
 #        [GRIPPER: modbus (default) | urcap] [OBJECT: train_a (default) | train_b]
@@ -63,13 +64,16 @@ echo "final angle: direct $direct deg, through the bridge $served deg"
 check "final angle within 3 deg of the direct run" python3 -c "import sys; sys.exit(abs($direct - $served) > 3)"
 check "serve executed the program's motion" test "$(json "$TMP/e2e.truth.json" 'd["motion_commands_executed"]')" -gt 0
 
-python3 - "$TMP/direct.csv" "$TMP/bridge.csv" <<'PY'
+python3 - "$TMP/direct.csv" "$TMP/bridge.csv" "$direct" "$served" <<'PY'
 import csv, sys
 direct = list(csv.DictReader(open(sys.argv[1])))
 bridge = list(csv.DictReader(open(sys.argv[2])))
 bad = []
 if len(direct) != len(bridge): bad.append(f"{len(direct)} direct rows, {len(bridge)} bridge rows")
-LATENCY_TICKS, AFTER_MOTION_DEG, EXACT_DEG = 1, 1.0, 1e-4
+# after the latency the two objects end at angles that differ by the final angles' gap; the DPM
+# reads that gap too, on top of the 1 deg the window allows
+LATENCY_TICKS, EXACT_DEG = 1, 1e-4
+AFTER_MOTION_DEG = 1.0 + abs(float(sys.argv[3]) - float(sys.argv[4]))
 # exact until the first command that reaches the simulator at a UR cycle after its tick: the arm's
 # first motion, or a gripper request after the first (serve starts the physics at the first command)
 requests = [k for k, b in enumerate(bridge) if b["gripper_request"]]
@@ -112,7 +116,7 @@ if min(worst_tool_class) > EXACT_DEG:
 if worst_before > EXACT_DEG: bad.append(f"before the first latent command the DPM's outputs differ by {worst_before:.4f} deg")
 for key, excess in worst_excess.items():
     if excess > AFTER_MOTION_DEG:
-        bad.append(f"{key} leaves the direct run's {LATENCY_TICKS}-tick window by {excess:.2f} deg")
+        bad.append(f"{key} leaves the direct run's {LATENCY_TICKS}-tick window by {excess:.2f} deg (allowed {AFTER_MOTION_DEG:.2f})")
 print(f"csv: {len(bridge)} rows, the first latent command at t = {bridge[moved]['t_s'] if moved < len(bridge) else '-'} s; "
       f"tool rotation within {worst_tool:.3f} deg, on the ticks at a UR cycle within {min(worst_tool_class):.4f} deg; "
       f"phase {later['phase']} and gripper position {later['gripper_position']} ticks from a neighbour tick; DPM outputs before that within {worst_before:.4f} deg, after it "
