@@ -138,6 +138,30 @@ DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, 
   return r;
 }
 
+DpmDemoSetup SimFreeSlipDemo(const DpmCollectConfig& c, const SimRobotConfig& drawn, int open_units,
+                             const std::string& object, uint64_t seed) {
+  SimRobotConfig robot = drawn;
+  robot.baseline_frames = c.baseline_frames;
+  robot.duration = kDpmProcedureBudget + c.max_seconds;
+  FreeSlipConfig free;
+  free.grasp.open_units = open_units;
+  free.grasp.slope = c.slope;
+  DpmDemoSetup setup;
+  auto sim = std::make_unique<SimRobot>(robot);
+  setup.labels = MakeSimLabelSource(*sim);
+  setup.robot = std::move(sim);
+  setup.controller = std::make_unique<FreeSlipController>(free);
+  DpmDemonstration& info = setup.info;
+  info.object = object;
+  info.opening_units = open_units;
+  info.seed = seed;
+  info.grasp_offset = robot.rig.grasp_offset;
+  info.object_tilt = robot.rig.object_tilt;
+  info.friction_scale = robot.rig.friction_scale;
+  info.baseline_spread = robot.rig.tactile.counts.baseline_spread;
+  return setup;
+}
+
 DpmDemoFactory SimDemoFactory(const DpmCollectConfig& c, const std::map<std::string, int>& openings) {
   std::vector<std::string> urdf;
   for (const std::string& o : c.objects) urdf.push_back(ResolveObjectUrdf(o));  // unknown ids throw here
@@ -157,24 +181,7 @@ DpmDemoFactory SimDemoFactory(const DpmCollectConfig& c, const std::map<std::str
     rig.object_tilt = c.tilt_range * u(rng);
     rig.friction_scale = 1.0 + c.friction_range * u(rng);
     rig.tactile.counts.baseline_spread = c.baseline_spread;
-    robot.baseline_frames = c.baseline_frames;
-    robot.duration = kDpmProcedureBudget + c.max_seconds;
-    FreeSlipConfig free;
-    free.grasp.open_units = openings.at(object);
-    free.grasp.slope = c.slope;
-    DpmDemoSetup setup;
-    auto sim = std::make_unique<SimRobot>(robot);
-    setup.labels = MakeSimLabelSource(*sim);
-    setup.robot = std::move(sim);
-    setup.controller = std::make_unique<FreeSlipController>(free);
-    setup.info.object = object;
-    setup.info.opening_units = free.grasp.open_units;
-    setup.info.seed = seed;
-    setup.info.grasp_offset = rig.grasp_offset;
-    setup.info.object_tilt = rig.object_tilt;
-    setup.info.friction_scale = rig.friction_scale;
-    setup.info.baseline_spread = c.baseline_spread;
-    return setup;
+    return SimFreeSlipDemo(c, robot, openings.at(object), object, seed);
   };
 }
 

@@ -23,6 +23,7 @@
 namespace slip {
 
 class SimRobot;
+struct SimRobotConfig;
 
 constexpr double kDpmProcedureBudget = 6.0;  // [s] robot time allowed a demo before the slope
 
@@ -113,6 +114,12 @@ DpmCollectResult CollectDemonstrations(const DpmCollectConfig& config, const Dpm
 /// The simulated set-ups: demo i on config.objects[i % n] at its opening, seeded with DpmDemoSeed,
 /// the grasp offset, initial tilt and friction varied, the accelerometer model as labels.
 DpmDemoFactory SimDemoFactory(const DpmCollectConfig& config, const std::map<std::string, int>& openings);
+
+/// One simulated demonstration: SimRobot on `robot` (its rig drawn by the caller; baseline frames and
+/// duration from `config`), the free slip at `open_units` with `config`'s slope, the accelerometer
+/// model as labels, and the record of the rig's draws under the name `object`.
+DpmDemoSetup SimFreeSlipDemo(const DpmCollectConfig& config, const SimRobotConfig& robot, int open_units,
+                             const std::string& object, uint64_t seed);
 
 /// The accelerometer model on a simulated robot's object as labels, its true angle beside them.
 std::unique_ptr<DpmLabelSource> MakeSimLabelSource(const SimRobot& robot);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <memory>
 
-#include "controllers/common/free_slip_controller.h"
 #include "engine/core/config_error.h"
 #include "engine/dpm/draw_stream.h"
 #include "engine/sim/sim_robot.h"
@@ -38,24 +37,8 @@ DpmDemoFactory RandomizedDemoFactory(const DpmCollectConfig& c, const DomainRand
     const int offset = rng.In(spec.opening_offset);
     rig.tactile.counts.baseline_spread = rng.In(spec.baseline_spread);
     rig.tactile.counts.noise_sigma = rng.In(spec.noise_sigma);
-    robot.baseline_frames = c.baseline_frames;
-    robot.duration = kDpmProcedureBudget + c.max_seconds;
-    FreeSlipConfig free;
-    free.grasp.open_units = std::clamp(grid + offset, 0, kMaxOpening);
-    free.grasp.slope = c.slope;
-    DpmDemoSetup setup;
-    auto sim = std::make_unique<SimRobot>(robot);
-    setup.labels = MakeSimLabelSource(*sim);
-    setup.robot = std::move(sim);
-    setup.controller = std::make_unique<FreeSlipController>(free);
+    DpmDemoSetup setup = SimFreeSlipDemo(c, robot, std::clamp(grid + offset, 0, kMaxOpening), object.urdf, seed);
     DpmDemonstration& info = setup.info;
-    info.object = object.urdf;
-    info.opening_units = free.grasp.open_units;
-    info.seed = seed;
-    info.grasp_offset = rig.grasp_offset;
-    info.object_tilt = rig.object_tilt;
-    info.friction_scale = rig.friction_scale;
-    info.baseline_spread = rig.tactile.counts.baseline_spread;
     info.randomization = object.Draws();
     info.randomization["grid_opening_units"] = grid;
     info.randomization["opening_offset_units"] = offset;
