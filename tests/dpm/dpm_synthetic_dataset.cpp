@@ -11,28 +11,17 @@
 
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_dataset_file.h"
+#include "engine/dpm/draw_stream.h"
 
 namespace {
 
-// splitmix64: fast and good enough for noise
-struct Random {
-  uint64_t state;
-  uint64_t Next() {
-    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
-};
-
-slip::DpmDemonstration Demo(int k, int mean_frames, Random& rng) {
+slip::DpmDemonstration Demo(int k, int mean_frames, slip::DrawStream& rng) {
   slip::DpmDemonstration d;
   d.object = k % 2 ? "train_b" : "train_a";
   d.seed = rng.Next();
-  const int frames = static_cast<int>(mean_frames * (0.7 + 0.6 * rng.Uniform()));
+  const int frames = static_cast<int>(mean_frames * (0.7 + 0.6 * rng.Unit()));
   for (int i = 0; i < slip::kFrameTaxels; ++i) d.baseline[i] = static_cast<uint16_t>(900 + rng.Next() % 200);
-  const double from = 0.05 + 0.2 * rng.Uniform(), to = 2.5 + 0.8 * rng.Uniform();
+  const double from = 0.05 + 0.2 * rng.Unit(), to = 2.5 + 0.8 * rng.Unit();
   d.static_frames.resize(frames);
   d.dynamic_frames.resize(frames);
   for (int t = 0; t < frames; ++t) {
@@ -41,7 +30,7 @@ slip::DpmDemonstration Demo(int k, int mean_frames, Random& rng) {
       d.static_frames[t][i] = static_cast<uint16_t>(d.baseline[i] + rng.Next() % 400);
     for (int p = 0; p < slip::kTactilePads; ++p) d.dynamic_frames[t][p] = static_cast<int16_t>(rng.Next() % 2000) - 1000;
     d.label_angle.push_back(a);
-    d.true_angle.push_back(a + 0.01 * (rng.Uniform() - 0.5));
+    d.true_angle.push_back(a + 0.01 * (rng.Unit() - 0.5));
     d.time.push_back(0.01 * (t + 1));
   }
   return d;
@@ -59,10 +48,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: DEMOS must be >= 1 and FRAMES >= 30\n", argv[0]);
     return 2;
   }
-  Random rng{argc == 5 ? std::strtoull(argv[4], nullptr, 10) : 1u};
+  const uint64_t seed = argc == 5 ? std::strtoull(argv[4], nullptr, 10) : 1u;
+  slip::DrawStream rng(seed);
   // demo by demo: a file far larger than memory can be written
   try {
-    slip::DpmDatasetWriter writer(argv[1], {100.0, rng.state});
+    slip::DpmDatasetWriter writer(argv[1], {100.0, seed});
     for (int k = 0; k < demos; ++k) writer.Append(Demo(k, frames, rng));
     writer.Finish();
   } catch (const slip::ConfigError& e) {
