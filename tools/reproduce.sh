@@ -31,7 +31,7 @@ demos="${REPRODUCE_DEMOS:-200}"
 trials="${REPRODUCE_TRIALS:-10}"
 jobs="${SLIP_JOBS:-$(nproc)}"
 objects=(train_a train_b object_3 object_4 object_5 object_6 object_7 object_8)
-total=10
+total=11
 calibration="$out/calibration.yaml"
 t_start=$(date +%s)
 
@@ -131,6 +131,15 @@ evaluate() {
   done
 }
 
+# the same dataset, seed and calibration with the paper's own input (the raw taxels), stopping at 90 deg
+paper_input() {
+  mkdir -p "$out/paper_input"
+  "$slipsim" train --data "$out/dataset.h5" --out "$out/paper_input/model.pt" --input taxels --seed "$seed" --quiet \
+    --json > "$out/paper_input/training.json"
+  "$slipsim" evaluate --model "$out/paper_input/model.pt" --objects all --trials "$trials" --target-deg 90 \
+    --seed "$seed" --jobs "$jobs" --json > "$out/paper_input/stopping.json"
+}
+
 dynamic() {
   mkdir -p "$out/dynamic"
   for scene in "$root"/scenes/dynamic/*.yaml; do
@@ -167,9 +176,11 @@ step 6 "lookahead sweep on the training objects, the calibration file" calibrate
 export SLIPSIM_CALIBRATION="$calibration"
 step 7 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines; 45 and 135 deg" evaluate \
   "$out/model.weights.json $calibration $root/assets/objects" -- evaluate
-step 8 "dynamic experiments and the headless benchmark" dynamic "$out/model.weights.json $calibration $root/scenes" -- dynamic
-step 9 "frame strips of the experiments (headless EGL)" strips \
+step 8 "the paper's input (raw taxels): train, stop at 90 deg on 8 objects" paper_input \
+  "$out/dataset.h5 $calibration $root/assets/objects" -- paper_input
+step 9 "dynamic experiments and the headless benchmark" dynamic "$out/model.weights.json $calibration $root/scenes" -- dynamic
+step 10 "frame strips of the experiments (headless EGL)" strips \
   "$out/model.weights.json $calibration $root/scenes $root/assets" -- strips
-say "10/$total report"
+say "11/$total report"
 make_report
 say "done in $(( $(date +%s) - t_start )) s: $report/index.html"

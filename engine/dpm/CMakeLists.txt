@@ -1,15 +1,16 @@
 # The Deep Predictive Model in three libraries, so that a process links only what it uses.
 # slip_dpm: inference for controllers: the model, its plain weight file, the allocation-free Eigen
-# forward pass with the MC-dropout belief, the streaming predictor, the features. No LibTorch, HDF5 or
-# simulator.
+# forward pass with the MC-dropout belief, the streaming predictor, the features (the taxels or the pads'
+# patch moments). No LibTorch, HDF5 or simulator.
 add_library(slip_dpm
   dpm_features.cpp
   dpm_forward.cpp
   dpm_predictor.cpp
   dpm_weight_file.cpp
+  patch_moments.cpp
 )
 target_link_libraries(slip_dpm PUBLIC slip_core Eigen3::Eigen slip_options
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE slip_tactile fmt::fmt nlohmann_json::nlohmann_json)
 # slip_dpm_learning: demonstrations collected on the slip rig, the HDF5 dataset, windowing/balancing/
 # split, the MC-dropout analysis. The simulator and HDF5, no LibTorch (collect and analyze train nothing).
 add_library(slip_dpm_learning

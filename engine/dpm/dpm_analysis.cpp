@@ -57,9 +57,9 @@ DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmDataset& dataset, const s
   std::sort(demos.begin(), demos.end());
   a.test_demos = static_cast<int>(std::unique(demos.begin(), demos.end()) - demos.begin());
 
-  const DpmFeatureTable features(dataset);
+  const DpmFeatureTable features(dataset, model.input);
   DpmForward forward(model, c.passes);
-  Eigen::MatrixXf window(kDpmFeatures, kDpmWindow);
+  Eigen::MatrixXf window(model.features(), kDpmWindow);
   std::array<double, kDpmHorizon> pred{};
   DpmBelief belief;
   double truth[kDpmHorizon], label[kDpmHorizon];

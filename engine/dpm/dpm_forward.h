@@ -17,7 +17,7 @@ class DpmForward {
   DpmForward(const DpmModel& model, int max_passes);
 
   /// Runs the trunk (2 LSTM layers, flatten, dense1 + ReLU) on one normalized window, column t =
-  /// frame t (oldest first): [kDpmFeatures, kDpmWindow].
+  /// frame t (oldest first): [model.features(), kDpmWindow].
   void RunTrunk(const Eigen::Ref<const Eigen::MatrixXf>& window) noexcept;
   /// The same from the first layer's input projections W_ih x_t + b, [4 hidden, kDpmWindow] (a streaming
   /// caller computes each frame's projection once, when the frame arrives).

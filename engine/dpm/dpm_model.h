@@ -8,15 +8,12 @@
 #include <vector>
 
 #include "engine/core/tactile_frame.h"
+#include "engine/dpm/dpm_input.h"
 #include "engine/dpm/dpm_predictor.h"
 
 namespace slip {
 
 constexpr int kDpmModelFormatVersion = 1;
-/// Features per frame: 56 static taxels above their open-gripper baseline, then the 2 dynamic values.
-constexpr int kDpmFeatures = kFrameTaxels + kTactilePads;
-/// The input layout written into (and checked in) every model file.
-constexpr const char* kDpmInputLayout = "s_minus_baseline[56],d[2];counts;window=5;horizon=20";
 
 /// Network sizes: 2 LSTM layers -> flatten (window x hidden) -> dense -> ReLU -> dropout -> dense ->
 /// ReLU -> dropout -> dense (kDpmHorizon outputs).
@@ -30,8 +27,8 @@ struct DpmArchitecture {
 
 /// x_norm = (x - mean) / scale per feature; angle = target_mean + target_scale * y.
 struct DpmNormalization {
-  std::array<double, kDpmFeatures> input_mean{};   // [counts]
-  std::array<double, kDpmFeatures> input_scale{};  // [counts], > 0
+  std::vector<double> input_mean;                  // one per feature [the feature's unit]
+  std::vector<double> input_scale;                 // one per feature [the feature's unit], > 0
   double target_mean = 0.0;                        // [rad]
   double target_scale = 1.0;                       // [rad], > 0
 };
@@ -50,6 +47,7 @@ struct DpmDenseWeights {
 
 class DpmModel {
  public:
+  DpmInput input = DpmInput::kTaxels;             // what it reads from each frame
   DpmArchitecture architecture;
   DpmNormalization normalization;
   double frame_rate_hz = 100.0;                    // [Hz] the rate of the training data
@@ -59,10 +57,8 @@ class DpmModel {
   /// mean by this factor, fitted on the validation split after training (split-conformal); 1 = raw.
   double interval_scale = 1.0;
   std::string metadata_json;                       // the file's metadata, as stored
-};
 
-/// The features of one frame (counts above `baseline` for the static taxels; the dynamic values as
-/// they are), not yet normalized.
-void DpmFrameFeatures(const TactileFrame& frame, const TactileFrame& baseline, float* out) noexcept;
+  int features() const { return DpmFeatureCount(input); }
+};
 
 }  // namespace slip

@@ -30,7 +30,7 @@ Eigen::MatrixXf ToEigen(const torch::Tensor& t) {
 void SaveDpmModel(const std::string& path, const DpmModel& model) {
   torch::serialize::OutputArchive archive;
   archive.write("metadata", c10::IValue(DpmModelMetadata(model)));
-  for (const DpmTensorShape& s : DpmTensorShapes(model.architecture))
+  for (const DpmTensorShape& s : DpmTensorShapes(model.architecture, model.features()))
     archive.write(s.name, ToTorch(DpmTensor(model, s.name)));
   try {
     archive.save_to(path);
@@ -53,7 +53,7 @@ DpmModel LoadDpmArchive(const std::string& path) {
   DpmModel model = DpmModelFromMetadata(meta.toStringRef(), path);
 
   // the weights, each checked against the architecture's shape
-  for (const DpmTensorShape& s : DpmTensorShapes(model.architecture)) {
+  for (const DpmTensorShape& s : DpmTensorShapes(model.architecture, model.features())) {
     torch::Tensor t;
     try {
       if (!archive.try_read(s.name, t)) Fail(path, "missing weight tensor " + s.name);

@@ -9,17 +9,17 @@ namespace slip {
 
 struct DpmPredictor::State {
   explicit State(std::shared_ptr<const DpmModel> m) : model(std::move(m)), forward(*model, kMaxPasses) {
-    window.setZero(kDpmFeatures, kDpmWindow);
+    window.setZero(model->features(), kDpmWindow);
     projections.setZero(4 * model->architecture.lstm_hidden, kDpmWindow);
-    x.setZero(kDpmFeatures);
+    x.setZero(model->features());
   }
   std::shared_ptr<const DpmModel> model;
   DpmForward forward;
   TactileFrame baseline;
-  Eigen::MatrixXf window;            // [kDpmFeatures, kDpmWindow] normalized, oldest first
+  Eigen::MatrixXf window;            // [features, kDpmWindow] normalized, oldest first
   Eigen::MatrixXf projections;       // [4 hidden, kDpmWindow] W_ih x + b of each frame, oldest first
   Eigen::VectorXf x;                 // the newest frame, normalized
-  std::array<float, kDpmFeatures> features{};
+  std::array<float, kDpmMaxFeatures> features{};
   int pushed = 0;
   bool trunk_fresh = false;          // the trunk has run on the current window
   std::array<double, kDpmHorizon> prediction{};
@@ -47,9 +47,9 @@ void DpmPredictor::Push(const TactileFrame& frame) noexcept {
   State& s = *state_;
   // normalize the new frame, project it through the first LSTM layer's input weights once, and
   // shift both windows by one frame
-  DpmFrameFeatures(frame, s.baseline, s.features.data());
+  DpmFrameFeatures(s.model->input, frame, s.baseline, s.features.data());
   const DpmNormalization& n = s.model->normalization;
-  for (int i = 0; i < kDpmFeatures; ++i) s.x[i] = static_cast<float>((s.features[i] - n.input_mean[i]) / n.input_scale[i]);
+  for (int i = 0; i < s.model->features(); ++i) s.x[i] = static_cast<float>((s.features[i] - n.input_mean[i]) / n.input_scale[i]);
   for (int t = 0; t + 1 < kDpmWindow; ++t) {
     s.window.col(t) = s.window.col(t + 1);
     s.projections.col(t) = s.projections.col(t + 1);

@@ -152,14 +152,15 @@ DpmSplit DpmSplitByDemo(const DpmDatasetIndex& index, const std::vector<DpmSampl
       samples, c, seed);
 }
 
-DpmFeatureTable::DpmFeatureTable(const DpmDataset& dataset) {
+DpmFeatureTable::DpmFeatureTable(const DpmDataset& dataset, DpmInput input) : input_(input) {
+  const size_t count = static_cast<size_t>(features());
   features_.resize(dataset.demos.size());
   for (size_t d = 0; d < dataset.demos.size(); ++d) {
     const DpmDemonstration& demo = dataset.demos[d];
     const TactileFrame baseline = demo.BaselineFrame();
-    features_[d].resize(static_cast<size_t>(demo.frames()) * kDpmFeatures);
+    features_[d].resize(static_cast<size_t>(demo.frames()) * count);
     for (int t = 0; t < demo.frames(); ++t)
-      DpmFrameFeatures(demo.Frame(t), baseline, &features_[d][static_cast<size_t>(t) * kDpmFeatures]);
+      DpmFrameFeatures(input_, demo.Frame(t), baseline, &features_[d][static_cast<size_t>(t) * count]);
   }
 }
 
@@ -167,27 +168,29 @@ DpmNormalization DpmComputeNormalization(const DpmDataset& dataset, const DpmFea
                                          const std::vector<DpmSample>& train) {
   // the windows copied out of the table, then the one computation training uses
   DpmWindowSet set;
+  set.input = features.input();
+  const size_t count = static_cast<size_t>(features.features());
   set.samples = train;
-  set.inputs.resize(train.size() * kDpmWindow * kDpmFeatures);
+  set.inputs.resize(train.size() * kDpmWindow * count);
   set.labels.resize(train.size() * kDpmHorizon);
   for (size_t i = 0; i < train.size(); ++i) {
     const DpmSample& s = train[i];
     for (int k = 0; k < kDpmWindow; ++k)
-      std::copy_n(features.Frame(s.demo, s.t - kDpmWindow + 1 + k), kDpmFeatures,
-                  &set.inputs[(i * kDpmWindow + static_cast<size_t>(k)) * kDpmFeatures]);
+      std::copy_n(features.Frame(s.demo, s.t - kDpmWindow + 1 + k), count,
+                  &set.inputs[(i * kDpmWindow + static_cast<size_t>(k)) * count]);
     DpmWindowTargets(dataset, s, false, &set.labels[i * kDpmHorizon]);
   }
   return DpmComputeNormalization(set);
 }
 
 void DpmNormalizeFrame(const float* features, const DpmNormalization& n, float* out) {
-  for (int i = 0; i < kDpmFeatures; ++i)
+  for (size_t i = 0; i < n.input_mean.size(); ++i)
     out[i] = static_cast<float>((features[i] - n.input_mean[i]) / n.input_scale[i]);
 }
 
 void DpmWindowInput(const DpmFeatureTable& features, const DpmSample& s, const DpmNormalization& n, float* out) {
   for (int k = 0; k < kDpmWindow; ++k)
-    DpmNormalizeFrame(features.Frame(s.demo, s.t - kDpmWindow + 1 + k), n, out + k * kDpmFeatures);
+    DpmNormalizeFrame(features.Frame(s.demo, s.t - kDpmWindow + 1 + k), n, out + k * features.features());
 }
 
 void DpmWindowTargets(const DpmDataset& dataset, const DpmSample& s, bool true_angle, double* out) {

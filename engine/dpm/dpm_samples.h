@@ -60,10 +60,15 @@ DpmSplit DpmSplitByDemo(const DpmDatasetIndex& index, const std::vector<DpmSampl
 /// Per-frame features (DpmFrameFeatures against each demo's baseline), computed once per dataset.
 class DpmFeatureTable {
  public:
-  explicit DpmFeatureTable(const DpmDataset& dataset);
-  const float* Frame(int demo, int t) const { return &features_[demo][static_cast<size_t>(t) * kDpmFeatures]; }
+  explicit DpmFeatureTable(const DpmDataset& dataset, DpmInput input = DpmInput::kTaxels);
+  DpmInput input() const { return input_; }
+  int features() const { return DpmFeatureCount(input_); }
+  const float* Frame(int demo, int t) const {
+    return &features_[demo][static_cast<size_t>(t) * static_cast<size_t>(features())];
+  }
 
  private:
+  DpmInput input_;
   std::vector<std::vector<float>> features_;
 };
 
@@ -71,10 +76,10 @@ class DpmFeatureTable {
 DpmNormalization DpmComputeNormalization(const DpmDataset& dataset, const DpmFeatureTable& features,
                                          const std::vector<DpmSample>& train);
 
-/// One frame's features normalized: out[f] = (features[f] - mean[f]) / scale[f].
+/// One frame's features normalized: out[f] = (features[f] - mean[f]) / scale[f], f < n.input_mean.size().
 void DpmNormalizeFrame(const float* features, const DpmNormalization& n, float* out);
 
-/// The normalized input of one example, frame-major: out[t * kDpmFeatures + f], kDpmWindow frames.
+/// The normalized input of one example, frame-major: out[t * features + f], kDpmWindow frames.
 void DpmWindowInput(const DpmFeatureTable& features, const DpmSample& sample, const DpmNormalization& n, float* out);
 
 /// The targets of one example [rad]: label (training) or true angle (evaluation), k = 0..kDpmHorizon-1.

@@ -22,9 +22,9 @@ torch::Tensor ToTorch(const Eigen::VectorXf& v) {
 
 }  // namespace
 
-DpmNetImpl::DpmNetImpl(const DpmArchitecture& a) : arch_(a) {
+DpmNetImpl::DpmNetImpl(const DpmArchitecture& a, int features) : arch_(a) {
   lstm = register_module(
-      "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(kDpmFeatures, a.lstm_hidden).num_layers(a.lstm_layers).batch_first(true)));
+      "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(features, a.lstm_hidden).num_layers(a.lstm_layers).batch_first(true)));
   dense1 = register_module("dense1", torch::nn::Linear(kDpmWindow * a.lstm_hidden, a.dense1));
   dense2 = register_module("dense2", torch::nn::Linear(a.dense1, a.dense2));
   dense3 = register_module("dense3", torch::nn::Linear(a.dense2, kDpmHorizon));
@@ -59,7 +59,7 @@ void ExportDpmWeights(DpmNet& net, DpmModel& model) {
 }
 
 DpmNet MakeDpmNet(const DpmModel& model) {
-  DpmNet net(model.architecture);
+  DpmNet net(model.architecture, model.features());
   torch::NoGradGuard no_grad;
   auto p = net->lstm->named_parameters();
   for (int l = 0; l < model.architecture.lstm_layers; ++l) {

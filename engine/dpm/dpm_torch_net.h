@@ -8,11 +8,11 @@
 
 namespace slip {
 
-/// x [B, kDpmWindow, kDpmFeatures] (normalized) -> y [B, kDpmHorizon] (normalized):
+/// x [B, kDpmWindow, features] (normalized) -> y [B, kDpmHorizon] (normalized):
 /// LSTM(2 layers, batch_first) -> flatten -> dense1 + ReLU -> dropout -> dense2 + ReLU -> dropout -> dense3.
 class DpmNetImpl : public torch::nn::Module {
  public:
-  explicit DpmNetImpl(const DpmArchitecture& a);
+  DpmNetImpl(const DpmArchitecture& a, int features);
   torch::Tensor forward(const torch::Tensor& x);
   const DpmArchitecture& architecture() const { return arch_; }
 

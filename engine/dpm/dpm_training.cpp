@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <thread>
 
 #include "engine/core/config_error.h"
@@ -18,16 +19,24 @@ namespace {
 // inputs [N, T, F] and normalized label targets [N, H] of a list of examples
 void BuildTensors(const DpmWindowSet& set, const DpmNormalization& n, torch::Tensor& x, torch::Tensor& y) {
   const int64_t count = static_cast<int64_t>(set.size());
-  x = torch::empty({count, kDpmWindow, kDpmFeatures}, torch::kFloat32);
+  const int features = set.features();
+  x = torch::empty({count, kDpmWindow, features}, torch::kFloat32);
   y = torch::empty({count, kDpmHorizon}, torch::kFloat32);
   float* xp = x.data_ptr<float>();
   float* yp = y.data_ptr<float>();
   for (int64_t i = 0; i < count; ++i) {
-    DpmWindowInput(set, static_cast<size_t>(i), n, xp + i * kDpmWindow * kDpmFeatures);
+    DpmWindowInput(set, static_cast<size_t>(i), n, xp + i * kDpmWindow * features);
     const double* targets = set.Labels(static_cast<size_t>(i));
     for (int k = 0; k < kDpmHorizon; ++k)
       yp[i * kDpmHorizon + k] = static_cast<float>((targets[k] - n.target_mean) / n.target_scale);
   }
+}
+
+// windows gathered for another input would be read as this model's features
+void RequireSameInput(const DpmModel& model, const DpmWindowSet& windows, const char* who) {
+  if (windows.input != model.input)
+    throw std::invalid_argument(fmt::format("{}: windows of input {} for a model of input {}", who,
+                                            DpmInputName(windows.input), DpmInputName(model.input)));
 }
 
 double Loss(DpmNet& net, const torch::Tensor& x, const torch::Tensor& y) {
@@ -45,8 +54,9 @@ double Loss(DpmNet& net, const torch::Tensor& x, const torch::Tensor& y) {
 }  // namespace
 
 double DpmEvaluateLoss(const DpmModel& model, const DpmWindowSet& windows, double* rmse) {
+  RequireSameInput(model, windows, "DpmEvaluateLoss");
   DpmForward forward(model, 1);
-  Eigen::MatrixXf window(kDpmFeatures, kDpmWindow);
+  Eigen::MatrixXf window(model.features(), kDpmWindow);
   std::array<double, kDpmHorizon> pred{};
   double sum = 0.0;
   for (size_t w = 0; w < windows.size(); ++w) {
@@ -63,8 +73,9 @@ double DpmEvaluateLoss(const DpmModel& model, const DpmWindowSet& windows, doubl
 
 double DpmFitIntervalScale(const DpmModel& model, const DpmWindowSet& windows, int passes, uint64_t seed,
                            double* raw_coverage) {
+  RequireSameInput(model, windows, "DpmFitIntervalScale");
   DpmForward forward(model, passes);
-  Eigen::MatrixXf window(kDpmFeatures, kDpmWindow);
+  Eigen::MatrixXf window(model.features(), kDpmWindow);
   DpmBelief b;
   std::vector<double> ratio;
   ratio.reserve(windows.size() * kDpmHorizon);
@@ -111,8 +122,9 @@ DpmTrainResult TrainDpm(DpmDemoSource& source, const DpmTrainConfig& c, const Dp
     throw ConfigError(fmt::format("dataset: {} training and {} validation examples after balancing and split; "
                                   "collect more demonstrations",
                                   split.train.size(), split.validation.size()));
-  std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&split.train, &split.validation});
+  std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&split.train, &split.validation}, c.input);
   DpmModel& model = result.model;
+  model.input = c.input;
   model.architecture = c.architecture;
   model.frame_rate_hz = index.frame_rate_hz;
   model.normalization = DpmComputeNormalization(sets[0]);
@@ -124,7 +136,7 @@ DpmTrainResult TrainDpm(DpmDemoSource& source, const DpmTrainConfig& c, const Dp
   result.data_seconds = elapsed();
 
   // 2. Adam on minibatches, early stopping on the validation loss
-  DpmNet net(c.architecture);
+  DpmNet net(c.architecture, DpmFeatureCount(c.input));
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(c.learning_rate));
   const int64_t n = xt.size(0);
   const int batches = static_cast<int>((n + c.batch_size - 1) / c.batch_size);

@@ -15,6 +15,7 @@
 namespace slip {
 
 struct DpmTrainConfig {
+  DpmInput input = DpmInput::kPatchMoments;  // what the model reads of each frame (kTaxels: the paper's)
   DpmArchitecture architecture;
   DpmDataConfig data;
   double learning_rate = 1e-3;     // Adam

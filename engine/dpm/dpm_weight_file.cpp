@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <utility>
@@ -43,12 +44,12 @@ std::string String(const Json& j, const char* key, const std::string& path) {
   if (!v.is_string()) Fail(path, std::string("model metadata: ") + key + " is not a string");
   return v.get<std::string>();
 }
-std::array<double, kDpmFeatures> Features(const Json& j, const char* key, const std::string& path) {
+std::vector<double> Features(const Json& j, const char* key, int count, const std::string& path) {
   const Json& v = Key(j, key, path, "normalization.");
-  if (!v.is_array() || v.size() != kDpmFeatures)
-    Fail(path, fmt::format("model metadata: normalization.{} must list {} numbers", key, kDpmFeatures));
-  std::array<double, kDpmFeatures> out{};
-  for (int i = 0; i < kDpmFeatures; ++i) {
+  if (!v.is_array() || v.size() != static_cast<size_t>(count))
+    Fail(path, fmt::format("model metadata: normalization.{} must list {} numbers", key, count));
+  std::vector<double> out(static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i) {
     if (!v[i].is_number()) Fail(path, fmt::format("model metadata: normalization.{}[{}] is not a number", key, i));
     out[i] = v[i].get<double>();
   }
@@ -63,9 +64,13 @@ void ReadMetadata(const Json& j, const std::string& path, DpmModel& model) {
   if (version != kDpmModelFormatVersion)
     Fail(path, fmt::format("model format version {}, this slipsim reads {}", version, kDpmModelFormatVersion));
   const std::string layout = String(j, "input_layout", path);
-  if (layout != kDpmInputLayout)
-    Fail(path, fmt::format("input layout '{}' does not match this slipsim's '{}'", layout, kDpmInputLayout));
-  if (Integer(j, "features", path) != kDpmFeatures) Fail(path, fmt::format("features != {}", kDpmFeatures));
+  const std::optional<DpmInput> input = DpmInputFromLayout(layout);
+  if (!input)
+    Fail(path, fmt::format("input layout '{}' is none this slipsim reads ('{}' or '{}')", layout,
+                           DpmInputLayout(DpmInput::kTaxels), DpmInputLayout(DpmInput::kPatchMoments)));
+  model.input = *input;
+  if (Integer(j, "features", path) != model.features())
+    Fail(path, fmt::format("features != {} (input layout {})", model.features(), DpmInputName(model.input)));
   if (Integer(j, "window", path) != kDpmWindow) Fail(path, fmt::format("window != {} frames", kDpmWindow));
   if (Integer(j, "horizon", path) != kDpmHorizon) Fail(path, fmt::format("horizon != {} steps", kDpmHorizon));
 
@@ -84,8 +89,8 @@ void ReadMetadata(const Json& j, const std::string& path, DpmModel& model) {
   if (arch.lstm_hidden < 1 || arch.dense1 < 1 || arch.dense2 < 1) Fail(path, "architecture: layer sizes must be >= 1");
   if (!(arch.dropout >= 0.0 && arch.dropout < 1.0)) Fail(path, "architecture.dropout must be in [0, 1)");
   const Json& n = Key(j, "normalization", path, "");
-  model.normalization.input_mean = Features(n, "input_mean", path);
-  model.normalization.input_scale = Features(n, "input_scale", path);
+  model.normalization.input_mean = Features(n, "input_mean", model.features(), path);
+  model.normalization.input_scale = Features(n, "input_scale", model.features(), path);
   model.normalization.target_mean = Number(n, "target_mean_rad", path, "normalization.");
   model.normalization.target_scale = Number(n, "target_scale_rad", path, "normalization.");
   for (double s : model.normalization.input_scale)
@@ -127,11 +132,11 @@ std::string DpmWeightFilePath(const std::string& model_path) {
   return std::filesystem::path(model_path).replace_extension(kDpmWeightFileSuffix).string();
 }
 
-std::vector<DpmTensorShape> DpmTensorShapes(const DpmArchitecture& a) {
+std::vector<DpmTensorShape> DpmTensorShapes(const DpmArchitecture& a, int features) {
   std::vector<DpmTensorShape> out;
   const int h = a.lstm_hidden;
   for (int l = 0; l < a.lstm_layers; ++l) {
-    out.push_back({fmt::format("lstm{}_w_ih", l), 4 * h, l == 0 ? kDpmFeatures : h});
+    out.push_back({fmt::format("lstm{}_w_ih", l), 4 * h, l == 0 ? features : h});
     out.push_back({fmt::format("lstm{}_w_hh", l), 4 * h, h});
     out.push_back({fmt::format("lstm{}_b", l), 4 * h, 1});
   }
@@ -194,8 +199,8 @@ std::string DpmModelMetadata(const DpmModel& m) {
          {"normalization",
           {{"input_mean", n.input_mean}, {"input_scale", n.input_scale}, {"target_mean_rad", n.target_mean},
            {"target_scale_rad", n.target_scale}}},
-         {"input_layout", kDpmInputLayout},
-         {"features", kDpmFeatures},
+         {"input_layout", DpmInputLayout(m.input)},
+         {"features", m.features()},
          {"window", kDpmWindow},
          {"horizon", kDpmHorizon},
          {"frame_rate_hz", m.frame_rate_hz},
@@ -221,7 +226,7 @@ void WriteDpmWeightFile(const std::string& path, const DpmModel& model) {
   std::string text = DpmModelMetadata(model);
   text.pop_back();
   text += ",\n\"weights\": {";
-  const std::vector<DpmTensorShape> shapes = DpmTensorShapes(model.architecture);
+  const std::vector<DpmTensorShape> shapes = DpmTensorShapes(model.architecture, model.features());
   for (size_t i = 0; i < shapes.size(); ++i) {
     const Eigen::MatrixXf m = DpmTensor(model, shapes[i].name);
     if (m.rows() != shapes[i].rows || m.cols() != shapes[i].cols)
@@ -257,7 +262,7 @@ std::shared_ptr<const DpmModel> LoadDpmModel(const std::string& path) {
   ReadMetadata(j, file, *model);
   const Json& weights = Key(j, "weights", file, "");
   if (!weights.is_object()) Fail(file, "weights must be an object of tensors");
-  const std::vector<DpmTensorShape> shapes = DpmTensorShapes(model->architecture);
+  const std::vector<DpmTensorShape> shapes = DpmTensorShapes(model->architecture, model->features());
   for (const DpmTensorShape& s : shapes) SetDpmTensor(*model, s.name, ReadTensor(weights, s, file));
   if (weights.size() != shapes.size())
     for (const auto& item : weights.items())

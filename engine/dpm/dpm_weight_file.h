@@ -28,7 +28,7 @@ struct DpmTensorShape {
   int cols = 0;
 };
 /// Every tensor of a model in file order: lstm{0,1}_{w_ih,w_hh,b}, dense{1,2,3}_{w,b}.
-std::vector<DpmTensorShape> DpmTensorShapes(const DpmArchitecture& architecture);
+std::vector<DpmTensorShape> DpmTensorShapes(const DpmArchitecture& architecture, int features);
 /// The tensor called `name` of `model` (lstm biases and dense biases as [n, 1] columns).
 Eigen::MatrixXf DpmTensor(const DpmModel& model, const std::string& name);
 /// Stores `value` into the tensor called `name` of `model` (shape already checked).

@@ -9,15 +9,18 @@
 
 namespace slip {
 
-std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vector<const std::vector<DpmSample>*>& lists) {
+std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vector<const std::vector<DpmSample>*>& lists,
+                                           DpmInput input) {
+  const size_t features = static_cast<size_t>(DpmFeatureCount(input));
   const DpmDatasetIndex& index = source.index();
   std::vector<DpmWindowSet> sets(lists.size());
   // (demo, list, position) of every example, so that each demo is read once
   std::vector<std::tuple<int, size_t, size_t>> order;
   for (size_t l = 0; l < lists.size(); ++l) {
     const std::vector<DpmSample>& list = *lists[l];
+    sets[l].input = input;
     sets[l].samples = list;
-    sets[l].inputs.resize(list.size() * kDpmWindow * kDpmFeatures);
+    sets[l].inputs.resize(list.size() * kDpmWindow * features);
     sets[l].labels.resize(list.size() * kDpmHorizon);
     for (size_t i = 0; i < list.size(); ++i) {
       const DpmSample& s = list[i];
@@ -43,8 +46,8 @@ std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vec
     DpmWindowSet& set = sets[l];
     const int t = set.samples[i].t;
     for (int k = 0; k < kDpmWindow; ++k)
-      DpmFrameFeatures(demo->Frame(t - kDpmWindow + 1 + k), baseline,
-                       &set.inputs[(i * kDpmWindow + static_cast<size_t>(k)) * kDpmFeatures]);
+      DpmFrameFeatures(input, demo->Frame(t - kDpmWindow + 1 + k), baseline,
+                       &set.inputs[(i * kDpmWindow + static_cast<size_t>(k)) * features]);
     std::copy_n(demo->label_angle.begin() + t, kDpmHorizon, set.labels.begin() + static_cast<long>(i * kDpmHorizon));
   }
   return sets;
@@ -52,13 +55,14 @@ std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vec
 
 DpmNormalization DpmComputeNormalization(const DpmWindowSet& train) {
   // means and variances over every input frame and every target of the training examples
-  std::array<double, kDpmFeatures> sum{}, sum2{};
+  const int features = train.features();
+  std::vector<double> sum(static_cast<size_t>(features)), sum2(static_cast<size_t>(features));
   double tsum = 0.0, tsum2 = 0.0;
   size_t frames = 0, targets = 0;
   for (size_t s = 0; s < train.size(); ++s) {
     for (int k = 0; k < kDpmWindow; ++k) {
       const float* f = train.Frame(s, k);
-      for (int i = 0; i < kDpmFeatures; ++i) {
+      for (int i = 0; i < features; ++i) {
         sum[i] += f[i];
         sum2[i] += static_cast<double>(f[i]) * f[i];
       }
@@ -72,11 +76,13 @@ DpmNormalization DpmComputeNormalization(const DpmWindowSet& train) {
     }
   }
   DpmNormalization n;
+  n.input_mean.resize(static_cast<size_t>(features));
+  n.input_scale.resize(static_cast<size_t>(features));
   const double nf = static_cast<double>(std::max<size_t>(frames, 1));
   const double nt = static_cast<double>(std::max<size_t>(targets, 1));
-  for (int i = 0; i < kDpmFeatures; ++i) {
+  for (int i = 0; i < features; ++i) {
     n.input_mean[i] = sum[i] / nf;
-    n.input_scale[i] = std::max(1.0, std::sqrt(std::max(0.0, sum2[i] / nf - n.input_mean[i] * n.input_mean[i])));
+    n.input_scale[i] = std::max(DpmFeatureScaleFloor(train.input, i), std::sqrt(std::max(0.0, sum2[i] / nf - n.input_mean[i] * n.input_mean[i])));
   }
   n.target_mean = tsum / nt;
   n.target_scale = std::max(1e-3, std::sqrt(std::max(0.0, tsum2 / nt - n.target_mean * n.target_mean)));
@@ -84,7 +90,8 @@ DpmNormalization DpmComputeNormalization(const DpmWindowSet& train) {
 }
 
 void DpmWindowInput(const DpmWindowSet& set, size_t i, const DpmNormalization& n, float* out) {
-  for (int k = 0; k < kDpmWindow; ++k) DpmNormalizeFrame(set.Frame(i, k), n, out + k * kDpmFeatures);
+  const int features = set.features();
+  for (int k = 0; k < kDpmWindow; ++k) DpmNormalizeFrame(set.Frame(i, k), n, out + k * features);
 }
 
 }  // namespace slip

@@ -13,24 +13,30 @@
 namespace slip {
 
 struct DpmWindowSet {
+  DpmInput input = DpmInput::kTaxels;
   std::vector<DpmSample> samples;
-  std::vector<float> inputs;     // [samples, kDpmWindow, kDpmFeatures] DpmFrameFeatures, not normalized [counts]
+  std::vector<float> inputs;     // [samples, kDpmWindow, features()] DpmFrameFeatures, not normalized
   std::vector<double> labels;    // [samples, kDpmHorizon] label angles of frames t..t+19 [rad]
 
   size_t size() const { return samples.size(); }
+  int features() const { return DpmFeatureCount(input); }
   /// Frame k (0 = t-4) of example i.
-  const float* Frame(size_t i, int k) const { return &inputs[(i * kDpmWindow + static_cast<size_t>(k)) * kDpmFeatures]; }
+  const float* Frame(size_t i, int k) const {
+    return &inputs[(i * kDpmWindow + static_cast<size_t>(k)) * static_cast<size_t>(features())];
+  }
   const double* Labels(size_t i) const { return &labels[i * kDpmHorizon]; }
 };
 
-/// One window set per list, in the lists' order; every demo is read at most once (ascending).
-std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vector<const std::vector<DpmSample>*>& lists);
+/// One window set per list, in the lists' order, with `input`'s features; every demo is read at most
+/// once (ascending).
+std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vector<const std::vector<DpmSample>*>& lists,
+                                           DpmInput input = DpmInput::kTaxels);
 
-/// Mean and standard deviation (floored at 1 count / 1e-3 rad) of the inputs and targets of `train`
+/// Mean and standard deviation (floored at DpmFeatureScaleFloor / 1e-3 rad) of the inputs and targets of `train`
 /// (the same sums in the same order as the feature-table overload in dpm_samples.h).
 DpmNormalization DpmComputeNormalization(const DpmWindowSet& train);
 
-/// The normalized input of example i, frame-major: out[t * kDpmFeatures + f].
+/// The normalized input of example i, frame-major: out[t * features + f].
 void DpmWindowInput(const DpmWindowSet& set, size_t i, const DpmNormalization& n, float* out);
 
 }  // namespace slip

@@ -21,9 +21,10 @@ std::shared_ptr<const DpmModel> BenchModel() {
     if (const char* file = std::getenv("SLIP_DPM_MODEL")) return LoadDpmModel(file);
     torch::manual_seed(1);
     auto m = std::make_shared<DpmModel>();
-    DpmNet net(m->architecture);
+    DpmNet net(m->architecture, m->features());
     ExportDpmWeights(net, *m);
-    for (double& s : m->normalization.input_scale) s = 10.0;
+    m->normalization.input_mean.assign(static_cast<size_t>(m->features()), 0.0);
+    m->normalization.input_scale.assign(static_cast<size_t>(m->features()), 10.0);
     return std::shared_ptr<const DpmModel>(m);
   }();
   return model;
@@ -84,8 +85,10 @@ void BM_DpmBeliefSizes(benchmark::State& state) {
   m->architecture.lstm_hidden = static_cast<int>(state.range(0));
   m->architecture.dense1 = static_cast<int>(state.range(1));
   m->architecture.dense2 = static_cast<int>(state.range(2));
-  DpmNet net(m->architecture);
+  DpmNet net(m->architecture, m->features());
   ExportDpmWeights(net, *m);
+  m->normalization.input_mean.assign(static_cast<size_t>(m->features()), 0.0);
+  m->normalization.input_scale.assign(static_cast<size_t>(m->features()), 10.0);
   DpmPredictor p(m);
   const auto frames = Frames();
   p.Reset(TactileFrame{});
@@ -113,7 +116,7 @@ void BM_DpmNaiveTorchBelief(benchmark::State& state) {
   DpmNet net = MakeDpmNet(*BenchModel());
   net->train();
   torch::NoGradGuard no_grad;
-  const torch::Tensor x = torch::randn({1, kDpmWindow, kDpmFeatures}).repeat({state.range(0), 1, 1});
+  const torch::Tensor x = torch::randn({1, kDpmWindow, BenchModel()->features()}).repeat({state.range(0), 1, 1});
   for (auto _ : state) {
     const torch::Tensor y = net->forward(x);
     benchmark::DoNotOptimize(y.std(0).data_ptr<float>());
@@ -127,7 +130,7 @@ void BM_DpmTorchPredict(benchmark::State& state) {
   DpmNet net = MakeDpmNet(*BenchModel());
   net->eval();
   torch::NoGradGuard no_grad;
-  const torch::Tensor x = torch::randn({1, kDpmWindow, kDpmFeatures});
+  const torch::Tensor x = torch::randn({1, kDpmWindow, BenchModel()->features()});
   for (auto _ : state) benchmark::DoNotOptimize(net->forward(x).data_ptr<float>());
   Label(state);
 }

@@ -23,7 +23,7 @@ inline std::shared_ptr<DpmModel> MakeRandomDpmModel(unsigned seed) {
   const int h = m->architecture.lstm_hidden;
   for (int layer = 0; layer < 2; ++layer) {
     DpmLstmWeights l;
-    l.w_ih.resize(4 * h, layer == 0 ? kDpmFeatures : h);
+    l.w_ih.resize(4 * h, layer == 0 ? m->features() : h);
     l.w_hh.resize(4 * h, h);
     l.b.resize(4 * h);
     fill(l.w_ih);
@@ -38,7 +38,8 @@ inline std::shared_ptr<DpmModel> MakeRandomDpmModel(unsigned seed) {
     fill(m->dense[k].w);
     fill(m->dense[k].b);
   }
-  m->normalization.input_scale.fill(100.0);
+  m->normalization.input_mean.assign(static_cast<size_t>(m->features()), 0.0);
+  m->normalization.input_scale.assign(static_cast<size_t>(m->features()), 100.0);
   m->normalization.target_mean = 1.5;   // [rad]
   m->normalization.target_scale = 0.5;  // [rad]
   return m;

@@ -10,14 +10,14 @@ namespace {
 
 Eigen::MatrixXf RandomWindow(uint64_t seed) {
   std::srand(static_cast<unsigned>(seed));
-  return Eigen::MatrixXf::Random(kDpmFeatures, kDpmWindow) * 2.0f;
+  return Eigen::MatrixXf::Random(kDpmMaxFeatures, kDpmWindow) * 2.0f;
 }
 
 // the same window through LibTorch: [1, T, F] from the Eigen [F, T] (column = frame)
 torch::Tensor TorchInput(const Eigen::MatrixXf& w) {
-  torch::Tensor x = torch::empty({1, kDpmWindow, kDpmFeatures});
+  torch::Tensor x = torch::empty({1, kDpmWindow, kDpmMaxFeatures});
   for (int t = 0; t < kDpmWindow; ++t)
-    for (int f = 0; f < kDpmFeatures; ++f) x[0][t][f] = w(f, t);
+    for (int f = 0; f < kDpmMaxFeatures; ++f) x[0][t][f] = w(f, t);
   return x;
 }
 

@@ -66,7 +66,7 @@ TEST(DpmModelArchive, SavesTheArchiveAndThePlainWeightFileWithTheSameModel) {
   const auto plain = LoadDpmModel(dir.Path("m.pt"));
   EXPECT_EQ(archive.architecture.lstm_hidden, 12);
   EXPECT_EQ(archive.normalization.input_mean, plain->normalization.input_mean);
-  for (const DpmTensorShape& s : DpmTensorShapes(arch)) {
+  for (const DpmTensorShape& s : DpmTensorShapes(arch, kDpmMaxFeatures)) {
     EXPECT_TRUE((DpmTensor(archive, s.name).array() == DpmTensor(*plain, s.name).array()).all()) << s.name;
     EXPECT_TRUE((DpmTensor(archive, s.name).array() == DpmTensor(model, s.name).array()).all()) << s.name;
   }
@@ -83,10 +83,10 @@ TEST(DpmModelArchive, ThePlainWeightFileReproducesTheArchivesPredictions) {
   double worst = 0.0;
   for (unsigned seed : {1u, 2u, 3u, 4u}) {
     std::srand(seed);
-    const Eigen::MatrixXf w = Eigen::MatrixXf::Random(kDpmFeatures, kDpmWindow) * 2.0f;
-    torch::Tensor x = torch::empty({1, kDpmWindow, kDpmFeatures});
+    const Eigen::MatrixXf w = Eigen::MatrixXf::Random(kDpmMaxFeatures, kDpmWindow) * 2.0f;
+    torch::Tensor x = torch::empty({1, kDpmWindow, kDpmMaxFeatures});
     for (int t = 0; t < kDpmWindow; ++t)
-      for (int f = 0; f < kDpmFeatures; ++f) x[0][t][f] = w(f, t);
+      for (int f = 0; f < kDpmMaxFeatures; ++f) x[0][t][f] = w(f, t);
     torch::NoGradGuard no_grad;
     const torch::Tensor y = net->forward(x);
     forward.RunTrunk(w);

@@ -30,7 +30,7 @@ TEST(DpmPredictor, StreamsTheWindowAsTheDatasetBuildsIt) {
   // frames 0..t pushed: the prediction is the window ending at t
   const DpmFeatureTable features(ds);
   DpmForward reference(*model, 1);
-  Eigen::MatrixXf window(kDpmFeatures, kDpmWindow);
+  Eigen::MatrixXf window(kDpmMaxFeatures, kDpmWindow);
   std::array<double, kDpmHorizon> expected{};
   for (int t = kDpmWindow - 1; t < 12; ++t) {
     p.Push(d.Frame(t));

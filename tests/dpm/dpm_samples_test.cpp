@@ -80,14 +80,14 @@ TEST(DpmSamples, WindowInputIsThePastFramesNormalized) {
   ds.demos = {RampDemo("a", 40, 0.0, 1.0, 1)};
   const DpmFeatureTable features(ds);
   DpmNormalization n;
-  n.input_mean.fill(2.0);
-  n.input_scale.fill(4.0);
-  std::vector<float> x(kDpmWindow * kDpmFeatures);
+  n.input_mean.assign(kDpmMaxFeatures, 2.0);
+  n.input_scale.assign(kDpmMaxFeatures, 4.0);
+  std::vector<float> x(kDpmWindow * kDpmMaxFeatures);
   DpmWindowInput(features, {0, 10}, n, x.data());
   const DpmDemonstration& d = ds.demos[0];
   // first row = frame t-4, static taxels above the demo's baseline, then d
   EXPECT_FLOAT_EQ(x[0], static_cast<float>((d.static_frames[6][0] - d.baseline[0] - 2.0) / 4.0));
-  EXPECT_FLOAT_EQ(x[(kDpmWindow - 1) * kDpmFeatures + kFrameTaxels + 1],
+  EXPECT_FLOAT_EQ(x[(kDpmWindow - 1) * kDpmMaxFeatures + kFrameTaxels + 1],
                   static_cast<float>((d.dynamic_frames[10][1] - 2.0) / 4.0));
 }
 

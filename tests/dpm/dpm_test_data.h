@@ -33,12 +33,15 @@ inline DpmDemonstration RampDemo(const std::string& object, int frames, double f
 }
 
 /// A model with LibTorch's random initialization and a plausible normalization.
-inline DpmModel RandomModel(const DpmArchitecture& arch, uint64_t seed = 3) {
+inline DpmModel RandomModel(const DpmArchitecture& arch, uint64_t seed = 3, DpmInput input = DpmInput::kTaxels) {
   torch::manual_seed(seed);
-  DpmNet net(arch);
+  DpmNet net(arch, DpmFeatureCount(input));
   DpmModel m;
+  m.input = input;
   m.architecture = arch;
-  for (int i = 0; i < kDpmFeatures; ++i) {
+  m.normalization.input_mean.resize(static_cast<size_t>(m.features()));
+  m.normalization.input_scale.resize(static_cast<size_t>(m.features()));
+  for (int i = 0; i < m.features(); ++i) {
     m.normalization.input_mean[i] = 10.0 + i;
     m.normalization.input_scale[i] = 5.0 + 0.1 * i;
   }

@@ -66,7 +66,7 @@ TEST(DpmWeightFile, RoundTripGivesEveryWeightBackExactly) {
   EXPECT_EQ(back->normalization.input_mean, model.normalization.input_mean);
   EXPECT_EQ(back->normalization.input_scale, model.normalization.input_scale);
   EXPECT_DOUBLE_EQ(back->normalization.target_scale, model.normalization.target_scale);
-  for (const DpmTensorShape& s : DpmTensorShapes(arch)) {
+  for (const DpmTensorShape& s : DpmTensorShapes(arch, kDpmMaxFeatures)) {
     const Eigen::MatrixXf a = DpmTensor(model, s.name), b = DpmTensor(*back, s.name);
     ASSERT_EQ(b.rows(), s.rows) << s.name;
     ASSERT_EQ(b.cols(), s.cols) << s.name;
@@ -102,7 +102,7 @@ TEST(DpmWeightFile, MismatchesAndMissingKeysAreNamed) {
   EXPECT_THAT(error([](Json& j) { j["format_version"] = 99; }), HasSubstr("model format version 99"));
   EXPECT_THAT(error([](Json& j) { j["format"] = "something-else"; }), HasSubstr("model format is not"));
   EXPECT_THAT(error([](Json& j) { j["input_layout"] = "raw_s[56]"; }),
-              HasSubstr("input layout 'raw_s[56]' does not match"));
+              HasSubstr("input layout 'raw_s[56]' is none this slipsim reads"));
   EXPECT_THAT(error([](Json& j) { j["window"] = 10; }), HasSubstr("window != 5"));
   EXPECT_THAT(error([](Json& j) { j["horizon"] = 30; }), HasSubstr("horizon != 20"));
   EXPECT_THAT(error([](Json& j) { j.erase("frame_rate_hz"); }), HasSubstr("missing key frame_rate_hz"));

@@ -51,17 +51,19 @@ TEST(DpmWindowSet, GathersTheFeatureTablesWindowsReadingEachDemoOnce) {
   EXPECT_EQ(sets[1].samples, second);
   EXPECT_EQ(source.reads, (std::map<int, int>{{0, 1}, {1, 1}, {3, 1}}));
   DpmNormalization n;
-  for (int i = 0; i < kDpmFeatures; ++i) {
+  n.input_mean.resize(kDpmMaxFeatures);
+  n.input_scale.resize(kDpmMaxFeatures);
+  for (int i = 0; i < kDpmMaxFeatures; ++i) {
     n.input_mean[i] = 3.0 + i;
     n.input_scale[i] = 2.0 + 0.5 * i;
   }
-  std::vector<float> from_set(kDpmWindow * kDpmFeatures), from_table(kDpmWindow * kDpmFeatures);
+  std::vector<float> from_set(kDpmWindow * kDpmMaxFeatures), from_table(kDpmWindow * kDpmMaxFeatures);
   double targets[kDpmHorizon];
   for (size_t l = 0; l < 2; ++l) {
     for (size_t i = 0; i < sets[l].size(); ++i) {
       const DpmSample& s = sets[l].samples[i];
       for (int k = 0; k < kDpmWindow; ++k)
-        EXPECT_TRUE(SameBits(sets[l].Frame(i, k), table.Frame(s.demo, s.t - kDpmWindow + 1 + k), kDpmFeatures));
+        EXPECT_TRUE(SameBits(sets[l].Frame(i, k), table.Frame(s.demo, s.t - kDpmWindow + 1 + k), kDpmMaxFeatures));
       DpmWindowInput(sets[l], i, n, from_set.data());
       DpmWindowInput(table, s, n, from_table.data());
       EXPECT_TRUE(SameBits(from_set.data(), from_table.data(), from_set.size())) << l << " " << i;

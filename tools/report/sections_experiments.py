@@ -95,6 +95,33 @@ def _stopping(page, results, figures):
         ])
 
 
+def _paper_input(page, results):
+    """The same stopping experiment with a DPM trained on the paper's input (the raw taxels)."""
+    path = os.path.join(results, "paper_input", "stopping.json")
+    main = os.path.join(results, "evaluation", "stopping.json")
+    if not os.path.exists(path) or not os.path.exists(main):
+        return
+    paper, ours = _load(path), _load(main)
+
+    def by_object(s):
+        return {o["object"]: next(c for c in o["controllers"] if c["controller"] == "dpm_stopper")
+                for o in s["objects"]}
+
+    a, b = by_object(paper), by_object(ours)
+    page.heading("The DPM's input: the paper's raw taxels against the pads' patch moments")
+    page.paragraph("Both models are trained on the same 200 demonstrations of the two training objects with the "
+                   "same seed and stop with the same calibrated lookahead. The paper's DPM reads the 56 raw taxels "
+                   "and the 2 dynamic values; the default reads the dynamic values and each pad's pressure-image "
+                   "moments (its orientation and centroid), which do not scale with the grip force or the object.")
+    rows = [[name, fmt(a[name]["mean_abs_offset_deg"], 1), fmt(a[name]["max_abs_offset_deg"], 1),
+             fmt(b[name]["mean_abs_offset_deg"], 1), fmt(b[name]["max_abs_offset_deg"], 1)]
+            for name in ORDER if name in a and name in b]
+    within = lambda d, limit: sum(1 for c in d.values() if c["mean_abs_offset_deg"] <= limit)
+    rows.append(["objects within 5 / 8 deg", f"{within(a, 5)} / {within(a, 8)}", "",
+                 f"{within(b, 5)} / {within(b, 8)}", ""])
+    page.table(["object", "taxels: mean |offset| [deg]", "max", "patch moments: mean |offset| [deg]", "max"], rows)
+
+
 def _sweep(page, results, figures):
     path = os.path.join(results, "evaluation", "lookahead_sweep.json")
     if not os.path.exists(path):
@@ -215,6 +242,7 @@ def _strips(page, results):
 def add(page, results):
     figures = os.path.join(page.out_dir, "figures")
     _stopping(page, results, figures)
+    _paper_input(page, results)
     _sweep(page, results, figures)
     _dynamic(page, results, figures)
     _bench(page, results)

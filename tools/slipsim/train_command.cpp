@@ -1,6 +1,8 @@
 #include "tools/slipsim/train_command.h"
 
+#include <map>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "tools/slipsim/sharded_options.h"
@@ -16,6 +18,13 @@ void AddTrainCommand(CLI::App& app, std::function<void(const TrainOptions&)> run
                   "Model file to write (.pt, a LibTorch archive); the plain weight file that inference reads goes "
                   "next to it (.weights.json)")
       ->required();
+  const std::map<std::string, DpmInput> inputs{{DpmInputName(DpmInput::kPatchMoments), DpmInput::kPatchMoments},
+                                              {DpmInputName(DpmInput::kTaxels), DpmInput::kTaxels}};
+  cmd->add_option("--input", c.input,
+                  "What the model reads of each tactile frame: patch_moments (the dynamic values and each pad's "
+                  "pressure-image moments, the default) or taxels (the paper's: the 56 taxels and the dynamic values)")
+      ->transform(CLI::CheckedTransformer(inputs))
+      ->default_str(DpmInputName(c.input));
   cmd->add_option("--hidden", c.architecture.lstm_hidden, "Units per LSTM layer")->check(CLI::Range(1, 1024));
   cmd->add_option("--dense1", c.architecture.dense1, "Units of the first dense layer")->check(CLI::Range(1, 4096));
   cmd->add_option("--dense2", c.architecture.dense2, "Units of the second dense layer")->check(CLI::Range(1, 4096));
