@@ -40,6 +40,23 @@ std::string WriteEdited(const testing::TempDir& dir, const std::function<void(Js
   return dir.Write("edited.weights.json", j.dump());
 }
 
+TEST(DpmWeightFile, APatchMomentModelKeepsItsInputAndTenFeatures) {
+  testing::TempDir dir;
+  const DpmModel model = testing::RandomModel(DpmArchitecture{}, 4, DpmInput::kPatchMoments);
+  WriteDpmWeightFile(dir.Path("m.weights.json"), model);
+  const auto back = LoadDpmModel(dir.Path("m.weights.json"));
+  EXPECT_EQ(back->input, DpmInput::kPatchMoments);
+  EXPECT_EQ(back->features(), 10);
+  EXPECT_EQ(back->normalization.input_scale, model.normalization.input_scale);
+  EXPECT_EQ(back->lstm[0].w_ih.cols(), 10);
+  const Json meta = Json::parse(Read(dir.Path("m.weights.json")));
+  EXPECT_EQ(meta["input_layout"], DpmInputLayout(DpmInput::kPatchMoments));
+  EXPECT_EQ(meta["features"], 10);
+  // the layout decides the feature count: a patch-moment layout on a taxel model's file is refused
+  const std::string swapped = WriteEdited(dir, [](Json& j) { j["input_layout"] = DpmInputLayout(DpmInput::kPatchMoments); });
+  EXPECT_THAT(LoadError(swapped), HasSubstr("features != 10 (input layout patch_moments)"));
+}
+
 TEST(DpmWeightFile, SitsNextToTheArchive) {
   EXPECT_EQ(DpmWeightFilePath("out/reproduce/model.pt"), "out/reproduce/model.weights.json");
   EXPECT_EQ(DpmWeightFilePath("out/model.weights.json"), "out/model.weights.json");
