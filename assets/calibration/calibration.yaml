@@ -7,8 +7,8 @@ openings:
   provenance:
     source: slipsim gridsearch --object ID
     seed: 1
-    commit: ef7cd1b-dirty
-    date: 2026-12-23T16:12:39Z
+    commit: 18f1ada-dirty
+    date: 2026-12-23T17:53:42Z
   objects:
     train_a: {open_units: 3, time_to_90_s: 1.75, time_to_180_s: null}
     train_b: {open_units: 5, time_to_90_s: 2.42, time_to_180_s: null}
@@ -21,11 +21,11 @@ openings:
 lookahead:
   # the dpm_stopper's l (close when the prediction v[l] reaches the target): the l with the smallest
   # mean |offset| over the training objects in the sweep l = 0..19
-  dpm_stopper: 3
+  dpm_stopper: 2
   chosen_on: [train_a, train_b]
   trials: 3
   provenance:
     source: slipsim evaluate --lookahead-sweep --objects train_a,train_b --trials 3 --target-deg 90
     seed: 1
-    commit: ef7cd1b-dirty
-    date: 2026-12-23T16:12:39Z
+    commit: 18f1ada-dirty
+    date: 2026-12-23T17:53:42Z
