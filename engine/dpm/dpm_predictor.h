@@ -36,7 +36,8 @@ class DpmPredictor {
   DpmPredictor(const DpmPredictor&) = delete;
   DpmPredictor& operator=(const DpmPredictor&) = delete;
 
-  /// Clears the window. `baseline`: a frame with the gripper open (no contact); inputs are counts above it.
+  /// Clears the window. `baseline`: a frame with the gripper open (no contact); the model's features are
+  /// computed from the counts above it.
   void Reset(const TactileFrame& baseline);
   void Push(const TactileFrame& frame) noexcept;   // one frame at the model's frame rate
   bool Ready() const noexcept;                     // kDpmWindow frames pushed since Reset

@@ -72,7 +72,7 @@ class DpmFeatureTable {
   std::vector<std::vector<float>> features_;
 };
 
-/// Mean and standard deviation (floored at 1 count / 1e-3 rad) of the inputs and targets of `train`.
+/// Mean and standard deviation (floored at DpmFeatureScaleFloor / 1e-3 rad) of the inputs and targets of `train`.
 DpmNormalization DpmComputeNormalization(const DpmDataset& dataset, const DpmFeatureTable& features,
                                          const std::vector<DpmSample>& train);
 

@@ -82,7 +82,8 @@ DpmNormalization DpmComputeNormalization(const DpmWindowSet& train) {
   const double nt = static_cast<double>(std::max<size_t>(targets, 1));
   for (int i = 0; i < features; ++i) {
     n.input_mean[i] = sum[i] / nf;
-    n.input_scale[i] = std::max(DpmFeatureScaleFloor(train.input, i), std::sqrt(std::max(0.0, sum2[i] / nf - n.input_mean[i] * n.input_mean[i])));
+    const double variance = std::max(0.0, sum2[i] / nf - n.input_mean[i] * n.input_mean[i]);
+    n.input_scale[i] = std::max(DpmFeatureScaleFloor(train.input, i), std::sqrt(variance));
   }
   n.target_mean = tsum / nt;
   n.target_scale = std::max(1e-3, std::sqrt(std::max(0.0, tsum2 / nt - n.target_mean * n.target_mean)));
