@@ -1,6 +1,6 @@
 #include "tools/slipsim/train_command.h"
 
-#include <map>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -18,13 +18,18 @@ void AddTrainCommand(CLI::App& app, std::function<void(const TrainOptions&)> run
                   "Model file to write (.pt, a LibTorch archive); the plain weight file that inference reads goes "
                   "next to it (.weights.json)")
       ->required();
-  const std::map<std::string, DpmInput> inputs{{DpmInputName(DpmInput::kPatchMoments), DpmInput::kPatchMoments},
-                                              {DpmInputName(DpmInput::kTaxels), DpmInput::kTaxels}};
-  cmd->add_option("--input", c.input,
-                  "What the model reads of each tactile frame: patch_moments (the dynamic values and each pad's "
-                  "pressure-image moments, the default) or taxels (the paper's: the 56 taxels and the dynamic values)")
-      ->transform(CLI::CheckedTransformer(inputs))
+  cmd->add_option_function<std::string>(
+         "--input", [o](const std::string& name) { o->config.input = *DpmInputFromName(name); },
+         "What the model reads of each tactile frame: patch_moments (the dynamic values and each pad's "
+         "pressure-image moments, the default) or taxels (the paper's: the 56 taxels and the dynamic values)")
+      ->check(CLI::IsMember({DpmInputName(DpmInput::kPatchMoments), DpmInputName(DpmInput::kTaxels)}))
       ->default_str(DpmInputName(c.input));
+  cmd->add_option_function<double>(
+         "--min-angle-deg", [o](double deg) { o->config.data.balance.min_angle = deg * M_PI / 180.0; },
+         "Balancing drops the examples whose angle v[0] is below this (the paper's 13: its 10 deg slope); lower "
+         "keeps the upright and early-slope frames [deg]")
+      ->check(CLI::Range(-30.0, 90.0))
+      ->default_str("13");
   cmd->add_option("--hidden", c.architecture.lstm_hidden, "Units per LSTM layer")->check(CLI::Range(1, 1024));
   cmd->add_option("--dense1", c.architecture.dense1, "Units of the first dense layer")->check(CLI::Range(1, 4096));
   cmd->add_option("--dense2", c.architecture.dense2, "Units of the second dense layer")->check(CLI::Range(1, 4096));

@@ -107,7 +107,8 @@ void RunTrainSweep(const TrainOptions& o, const SweepTrainer& train, const Sweep
                                              {"lr", o.config.learning_rate}, {"batch", o.config.batch_size},
                                              {"seed", o.config.seed}, {"data_seed", o.config.data.seed},
                                              {"epochs", o.config.max_epochs}, {"patience", o.config.patience},
-                                             {"input", DpmInputName(o.config.input)}}},
+                                             {"input", DpmInputName(o.config.input)},
+                                             {"min_angle_rad", o.config.data.balance.min_angle}}},
                                    {"models", models}};
   scale::BlockDirectory dir(group, scale::BlockDirFor(o.run, o.out), fingerprint, scale::ModeOf(o.run));
   const scale::BlockPlan plan(static_cast<int>(configs.size()), o.run.block_size > 0 ? o.run.block_size : 1);

@@ -146,6 +146,11 @@ for sub in collect train analyze; do
 done
 "$slipsim" train --help >"$tmp/help" 2>&1
 check "train --help lists its options" grep -q -- "--hidden" "$tmp/help"
+check "train --help lists the inputs" grep -q -- "--input" "$tmp/help"
+check "train --help lists the balancing cut" grep -q -- "--min-angle-deg" "$tmp/help"
+"$slipsim" train --data "$tmp/none.h5" --out "$tmp/m.pt" --input pixels >"$tmp/out" 2>"$tmp/err"
+check "train --input pixels: exit code 2" test $? -eq 2
+check "train --input pixels: names the inputs" grep -qF "pixels not in {patch_moments,taxels}" "$tmp/err"
 expect_bad train_missing_data "$tmp/none.h5" train --data "$tmp/none.h5" --out "$tmp/m.pt" --quiet
 printf 'PK\003\004' >"$tmp/old.pt"
 expect_bad run_old_model "no plain weight file $tmp/old.weights.json" run "$stop" --set "controller.params.model=$tmp/old.pt"
