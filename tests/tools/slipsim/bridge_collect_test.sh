@@ -17,10 +17,11 @@ for i in range(1500):
     print(f'{t:.2f},{max(0.0, (t - 1.5) * 60.0):.3f}')" > "$TMP/labels_0.csv"
 printf 't_s,angle_deg\n0.0,1\n0.01,oops\n' > "$TMP/bad.csv"
 
+# the longest waits the bridge allows: a lock-stepped serve starved of the CPU is no stalled robot here
 start_serve c "$scene" --lock-step --seed 1 || exit 1
 timeout 120 "$SLIPSIM" collect --out "$TMP/real.h5" --demos 1 --objects train_a --open train_a=5 --json --quiet \
   --robot-ip 127.0.0.1 --rtde-port "$RTDE" --secondary-port "$SECONDARY" --dashboard-port "$DASHBOARD" \
-  --gripper "modbus:$MODBUS" --tactile "$TACTILE" --tactile-grace-ms 100 --stale-arm-cycles 10 --allow-motion \
+  --gripper "modbus:$MODBUS" --tactile "$TACTILE" --tactile-grace-ms 200 --stale-arm-cycles 100 --allow-motion \
   --labels "$TMP/labels_%d.csv" > "$TMP/collect.json" 2> "$TMP/collect.err"
 rc=$?
 stop_serve

@@ -52,8 +52,12 @@ esac
 "$SLIPSIM" run "$scene" "${common[@]}" "${params[@]}" --json --csv "$TMP/direct.csv" > "$TMP/direct.json" 2> "$TMP/direct.err"
 check "direct run exit 0" test $? -eq 0
 
+# this test compares trajectories, not timing (bridge_fault_test checks the stale-state stops): the
+# bridge waits as long as it may for each state and frame, so that a lock-stepped serve starved of the
+# CPU on a busy machine (a parallel ctest) is not taken for a stalled robot
 start_serve e2e "$scene" --lock-step --seed 1 "${common[@]}" || exit 1
-run_bridge e2e "$scene" "${common[@]}" "${params[@]}" --allow-motion --csv "$TMP/bridge.csv" --stale-arm-cycles 10 --quiet
+TACTILE_GRACE_MS=200 run_bridge e2e "$scene" "${common[@]}" "${params[@]}" --allow-motion --csv "$TMP/bridge.csv" \
+  --stale-arm-cycles 100 --quiet
 stop_serve
 check "bridge exit 0 (got $BRIDGE_RC: $(tail -1 "$TMP/e2e.bridge.err"))" test "$BRIDGE_RC" -eq 0
 check "bridge ends with one line: finished" grep -q "^bridge: finished at t = 3.000 s" "$TMP/e2e.bridge.err"

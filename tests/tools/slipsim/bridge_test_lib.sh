@@ -28,12 +28,13 @@ start_serve() {
 }
 
 # run_bridge TAG SCENE [bridge options]: sets BRIDGE_RC; stderr in $TMP/TAG.bridge.err. The gripper
-# over Modbus RTU on serve's pty, or over its URCap socket when GRIPPER=urcap
+# over Modbus RTU on serve's pty, or over its URCap socket when GRIPPER=urcap; TACTILE_GRACE_MS
+# (default 100) is the bridge's wait for each tick's tactile frame
 run_bridge() {
   local tag=$1 scene=$2; shift 2
   timeout 120 "$SLIPSIM" bridge "$scene" --robot-ip 127.0.0.1 --rtde-port "$RTDE" --secondary-port "$SECONDARY" \
     --dashboard-port "$DASHBOARD" --urcap-port "$URCAP" --gripper "$([ "${GRIPPER:-modbus}" = urcap ] && echo urcap || echo "modbus:$MODBUS")" --tactile "$TACTILE" \
-    --tactile-grace-ms 100 "$@" > "$TMP/$tag.bridge.out" 2> "$TMP/$tag.bridge.err"
+    --tactile-grace-ms "${TACTILE_GRACE_MS:-100}" "$@" > "$TMP/$tag.bridge.out" 2> "$TMP/$tag.bridge.err"
   BRIDGE_RC=$?
 }
 
