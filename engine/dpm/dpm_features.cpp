@@ -33,7 +33,7 @@ std::optional<DpmInput> DpmInputFromLayout(const std::string& layout) {
 
 double DpmFeatureScaleFloor(DpmInput input, int index) noexcept {
   if (input == DpmInput::kTaxels || index < kTactilePads) return 1.0;
-  return (index - kTactilePads) % 4 < 2 ? 1.0 : 5.5;
+  return (index - kTactilePads) % 4 < 2 ? 1.0 : PatchTaxelPitchMm();
 }
 
 void DpmFrameFeatures(DpmInput input, const TactileFrame& frame, const TactileFrame& baseline, float* out) noexcept {

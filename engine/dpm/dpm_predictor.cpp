@@ -49,7 +49,8 @@ void DpmPredictor::Push(const TactileFrame& frame) noexcept {
   // shift both windows by one frame
   DpmFrameFeatures(s.model->input, frame, s.baseline, s.features.data());
   const DpmNormalization& n = s.model->normalization;
-  for (int i = 0; i < s.model->features(); ++i) s.x[i] = static_cast<float>((s.features[i] - n.input_mean[i]) / n.input_scale[i]);
+  const int features = s.model->features();
+  for (int i = 0; i < features; ++i) s.x[i] = static_cast<float>((s.features[i] - n.input_mean[i]) / n.input_scale[i]);
   for (int t = 0; t + 1 < kDpmWindow; ++t) {
     s.window.col(t) = s.window.col(t + 1);
     s.projections.col(t) = s.projections.col(t + 1);

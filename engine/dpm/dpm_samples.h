@@ -60,7 +60,7 @@ DpmSplit DpmSplitByDemo(const DpmDatasetIndex& index, const std::vector<DpmSampl
 /// Per-frame features (DpmFrameFeatures against each demo's baseline), computed once per dataset.
 class DpmFeatureTable {
  public:
-  explicit DpmFeatureTable(const DpmDataset& dataset, DpmInput input = DpmInput::kTaxels);
+  DpmFeatureTable(const DpmDataset& dataset, DpmInput input);
   DpmInput input() const { return input_; }
   int features() const { return DpmFeatureCount(input_); }
   const float* Frame(int demo, int t) const {

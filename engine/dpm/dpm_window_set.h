@@ -30,7 +30,7 @@ struct DpmWindowSet {
 /// One window set per list, in the lists' order, with `input`'s features; every demo is read at most
 /// once (ascending).
 std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vector<const std::vector<DpmSample>*>& lists,
-                                           DpmInput input = DpmInput::kTaxels);
+                                           DpmInput input);
 
 /// Mean and standard deviation (floored at DpmFeatureScaleFloor / 1e-3 rad) of the inputs and targets of `train`
 /// (the same sums in the same order as the feature-table overload in dpm_samples.h).

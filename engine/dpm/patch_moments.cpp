@@ -6,8 +6,19 @@
 
 namespace slip {
 
-PatchMoments ComputePatchMoments(const float* counts) noexcept {
+namespace {
+
+const TaxelLayout& Layout() noexcept {
   static const TaxelLayout layout = RobotiqTaxelLayout();
+  return layout;
+}
+
+}  // namespace
+
+double PatchTaxelPitchMm() noexcept { return (Layout().centre[1].x() - Layout().centre[0].x()) * 1e3; }
+
+PatchMoments ComputePatchMoments(const float* counts) noexcept {
+  const TaxelLayout& layout = Layout();
   double total = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
   for (int i = 0; i < kTaxelsPerPad; ++i) {
     const double w = std::max(0.0f, counts[i]);

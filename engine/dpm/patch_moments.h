@@ -21,6 +21,9 @@ struct PatchMoments {
 /// Below this many counts above baseline in all a pad reads no contact: every moment is 0 [counts].
 constexpr double kPatchMomentsMinTotal = 1.0;
 
+/// The Robotiq fingertip's taxel pitch across the pad (22 mm / 4 columns) [mm]: a centroid's resolution.
+double PatchTaxelPitchMm() noexcept;
+
 /// The moments of one pad's image: `counts` are its 28 static values above baseline (negative ones
 /// count as 0), laid out as the Robotiq fingertip (7 rows along the pad's y x 4 columns along its x).
 PatchMoments ComputePatchMoments(const float* counts) noexcept;

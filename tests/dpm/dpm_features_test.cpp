@@ -130,7 +130,7 @@ TEST(DpmInputTest, NamesAndLayoutsRoundTripAndTheFloorsFollowTheUnits) {
   EXPECT_EQ(DpmFeatureScaleFloor(DpmInput::kTaxels, 57), 1.0);       // counts
   EXPECT_EQ(DpmFeatureScaleFloor(DpmInput::kPatchMoments, 1), 1.0);  // a dynamic value [counts]
   EXPECT_EQ(DpmFeatureScaleFloor(DpmInput::kPatchMoments, 7), 1.0);  // pad 1 sin [-]
-  EXPECT_EQ(DpmFeatureScaleFloor(DpmInput::kPatchMoments, 8), 5.5);  // pad 1 centroid x [mm]
+  EXPECT_DOUBLE_EQ(DpmFeatureScaleFloor(DpmInput::kPatchMoments, 8), 5.5);  // pad 1 centroid x [mm]
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TEST(DpmPredictor, StreamsTheWindowAsTheDatasetBuildsIt) {
     EXPECT_FALSE(p.Ready());
   }
   // frames 0..t pushed: the prediction is the window ending at t
-  const DpmFeatureTable features(ds);
+  const DpmFeatureTable features(ds, DpmInput::kTaxels);
   DpmForward reference(*model, 1);
   Eigen::MatrixXf window(kDpmMaxFeatures, kDpmWindow);
   std::array<double, kDpmHorizon> expected{};

@@ -78,7 +78,7 @@ TEST(DpmSamples, WindowsStayInsideEachDemonstration) {
 TEST(DpmSamples, WindowInputIsThePastFramesNormalized) {
   DpmDataset ds;
   ds.demos = {RampDemo("a", 40, 0.0, 1.0, 1)};
-  const DpmFeatureTable features(ds);
+  const DpmFeatureTable features(ds, DpmInput::kTaxels);
   DpmNormalization n;
   n.input_mean.assign(kDpmMaxFeatures, 2.0);
   n.input_scale.assign(kDpmMaxFeatures, 4.0);
@@ -189,7 +189,7 @@ TEST(DpmSamples, SplitByDemonstrationIsDisjointAndProportional) {
 TEST(DpmSamples, NormalizationComesFromTheTrainingExamplesOnly) {
   DpmDataset ds;
   ds.demos = {RampDemo("a", 60, 0.3, 0.5, 1), RampDemo("a", 60, 2.0, 3.0, 2)};
-  const DpmFeatureTable features(ds);
+  const DpmFeatureTable features(ds, DpmInput::kTaxels);
   std::vector<DpmSample> train;
   for (const DpmSample& s : DpmAllWindows(ds))
     if (s.demo == 0) train.push_back(s);

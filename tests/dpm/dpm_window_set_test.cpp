@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <map>
+#include <string>
 
 #include "engine/core/config_error.h"
 #include "tests/dpm/dpm_test_data.h"
@@ -38,32 +39,37 @@ DpmDataset FourDemos() {
 
 bool SameBits(const float* a, const float* b, size_t n) { return std::memcmp(a, b, n * sizeof(float)) == 0; }
 
-TEST(DpmWindowSet, GathersTheFeatureTablesWindowsReadingEachDemoOnce) {
+class DpmWindowSetInputs : public ::testing::TestWithParam<DpmInput> {};
+
+TEST_P(DpmWindowSetInputs, GathersTheFeatureTablesWindowsReadingEachDemoOnce) {
+  const DpmInput input = GetParam();
+  const size_t features = static_cast<size_t>(DpmFeatureCount(input));
   const DpmDataset ds = FourDemos();
-  const DpmFeatureTable table(ds);
+  const DpmFeatureTable table(ds, input);
   // lists out of order, sharing demos; demo 2 holds no example
   const std::vector<DpmSample> first = {{3, 30}, {0, 4}, {3, 5}, {1, 20}};
   const std::vector<DpmSample> second = {{1, 30}, {0, 10}, {3, 40}};
   CountingSource source(ds);
-  const std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&first, &second});
+  const std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&first, &second}, input);
   ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0].input, input);
   EXPECT_EQ(sets[0].samples, first);
   EXPECT_EQ(sets[1].samples, second);
   EXPECT_EQ(source.reads, (std::map<int, int>{{0, 1}, {1, 1}, {3, 1}}));
   DpmNormalization n;
-  n.input_mean.resize(kDpmMaxFeatures);
-  n.input_scale.resize(kDpmMaxFeatures);
-  for (int i = 0; i < kDpmMaxFeatures; ++i) {
-    n.input_mean[i] = 3.0 + i;
-    n.input_scale[i] = 2.0 + 0.5 * i;
+  n.input_mean.resize(features);
+  n.input_scale.resize(features);
+  for (size_t i = 0; i < features; ++i) {
+    n.input_mean[i] = 3.0 + static_cast<double>(i);
+    n.input_scale[i] = 2.0 + 0.5 * static_cast<double>(i);
   }
-  std::vector<float> from_set(kDpmWindow * kDpmMaxFeatures), from_table(kDpmWindow * kDpmMaxFeatures);
+  std::vector<float> from_set(kDpmWindow * features), from_table(kDpmWindow * features);
   double targets[kDpmHorizon];
   for (size_t l = 0; l < 2; ++l) {
     for (size_t i = 0; i < sets[l].size(); ++i) {
       const DpmSample& s = sets[l].samples[i];
       for (int k = 0; k < kDpmWindow; ++k)
-        EXPECT_TRUE(SameBits(sets[l].Frame(i, k), table.Frame(s.demo, s.t - kDpmWindow + 1 + k), kDpmMaxFeatures));
+        EXPECT_TRUE(SameBits(sets[l].Frame(i, k), table.Frame(s.demo, s.t - kDpmWindow + 1 + k), features));
       DpmWindowInput(sets[l], i, n, from_set.data());
       DpmWindowInput(table, s, n, from_table.data());
       EXPECT_TRUE(SameBits(from_set.data(), from_table.data(), from_set.size())) << l << " " << i;
@@ -73,22 +79,30 @@ TEST(DpmWindowSet, GathersTheFeatureTablesWindowsReadingEachDemoOnce) {
   }
 }
 
-TEST(DpmWindowSet, NormalizationEqualsTheFeatureTables) {
+TEST_P(DpmWindowSetInputs, NormalizationEqualsTheFeatureTables) {
+  const DpmInput input = GetParam();
   const DpmDataset ds = FourDemos();
-  const DpmFeatureTable table(ds);
+  const DpmFeatureTable table(ds, input);
   std::vector<DpmSample> train;
   for (const DpmSample& s : DpmAllWindows(ds))
     if (s.demo != 1) train.push_back(s);
   DpmInMemorySource source(ds);
-  const DpmNormalization a = DpmComputeNormalization(DpmGatherWindows(source, {&train})[0]);
+  const DpmNormalization a = DpmComputeNormalization(DpmGatherWindows(source, {&train}, input)[0]);
   const DpmNormalization b = DpmComputeNormalization(ds, table, train);
   EXPECT_EQ(a.input_mean, b.input_mean);
   EXPECT_EQ(a.input_scale, b.input_scale);
   EXPECT_EQ(a.target_mean, b.target_mean);
   EXPECT_EQ(a.target_scale, b.target_scale);
   EXPECT_GT(a.target_mean, 0.1);
-  for (double s : a.input_scale) EXPECT_GE(s, 1.0);
+  ASSERT_EQ(a.input_scale.size(), static_cast<size_t>(DpmFeatureCount(input)));
+  for (size_t i = 0; i < a.input_scale.size(); ++i)
+    EXPECT_GE(a.input_scale[i], DpmFeatureScaleFloor(input, static_cast<int>(i))) << i;
 }
+
+INSTANTIATE_TEST_SUITE_P(BothInputs, DpmWindowSetInputs, ::testing::Values(DpmInput::kTaxels, DpmInput::kPatchMoments),
+                         [](const ::testing::TestParamInfo<DpmInput>& p) {
+                           return std::string(DpmInputName(p.param));
+                         });
 
 TEST(DpmWindowSet, AnExampleOutsideTheDatasetIsAnError) {
   const DpmDataset ds = FourDemos();
@@ -97,7 +111,7 @@ TEST(DpmWindowSet, AnExampleOutsideTheDatasetIsAnError) {
   const std::vector<DpmSample> no_demo = {{4, 10}};
   const std::vector<DpmSample> too_early = {{1, kDpmWindow - 2}};
   for (const auto* list : {&past_end, &no_demo, &too_early})
-    EXPECT_THROW(DpmGatherWindows(source, {list}), ConfigError);
+    EXPECT_THROW(DpmGatherWindows(source, {list}, DpmInput::kTaxels), ConfigError);
 }
 
 }  // namespace

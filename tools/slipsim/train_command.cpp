@@ -1,5 +1,7 @@
 #include "tools/slipsim/train_command.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <memory>
 #include <string>
@@ -29,7 +31,7 @@ void AddTrainCommand(CLI::App& app, std::function<void(const TrainOptions&)> run
          "Balancing drops the examples whose angle v[0] is below this (the paper's 13: its 10 deg slope); lower "
          "keeps the upright and early-slope frames [deg]")
       ->check(CLI::Range(-30.0, 90.0))
-      ->default_str("13");
+      ->default_str(fmt::format("{:g}", c.data.balance.min_angle * 180.0 / M_PI));
   cmd->add_option("--hidden", c.architecture.lstm_hidden, "Units per LSTM layer")->check(CLI::Range(1, 1024));
   cmd->add_option("--dense1", c.architecture.dense1, "Units of the first dense layer")->check(CLI::Range(1, 4096));
   cmd->add_option("--dense2", c.architecture.dense2, "Units of the second dense layer")->check(CLI::Range(1, 4096));
