@@ -11,13 +11,16 @@ DpmStopper::DpmStopper(std::shared_ptr<const DpmModel> model, const DpmStopperCo
       lookahead_(config.lookahead),
       validation_(config.validation),
       belief_passes_(config.belief_passes),
-      decision_(config.median_frames) {}
+      decision_(config.median_frames),
+      max_rise_rate_(config.max_rise_rate) {}
 
 void DpmStopper::ResetEstimator(const RobotDescription&, const Observation& first) {
   predictor_.Reset(first.tactile_baseline);
   frames_ = 0;
   predicted_ = false;
   decision_.Reset();
+  decision_value_ = config_.grasp.slope;
+  last_frame_time_ = first.time;
 }
 
 void DpmStopper::Update(const Observation& obs) noexcept {
@@ -32,6 +35,15 @@ void DpmStopper::Update(const Observation& obs) noexcept {
   telemetry_.prediction = v;
   telemetry_.estimate = v[0];
   decision_.Push(v[lookahead_]);
+  const double median = decision_.Median();
+  if (max_rise_rate_ <= 0.0) {
+    decision_value_ = median;
+  } else if (!procedure().slipping()) {
+    decision_value_ = config_.grasp.slope;
+  } else {
+    decision_value_ = std::min(median, decision_value_ + max_rise_rate_ * (obs.time - last_frame_time_));
+  }
+  last_frame_time_ = obs.time;
   if (belief_passes_ > 0) {
     const DpmBelief& b = predictor_.Belief(belief_passes_, frames_);
     telemetry_.has_band = true;
@@ -45,7 +57,7 @@ bool DpmStopper::FrameValid(const Observation& obs) const noexcept {
 }
 
 bool DpmStopper::ShouldStop(const Observation&) const noexcept {
-  return predicted_ && decision_.Median() >= config_.target;
+  return predicted_ && decision_value_ >= config_.target;
 }
 
 bool DpmStopper::SetParameter(const std::string& key, const std::string& value) {
@@ -62,6 +74,7 @@ std::unique_ptr<Controller> MakeDpmStopper(const ControllerParams& params) {
   c.validation = params.Number("validation_deg", c.validation * 180.0 / M_PI, -360.0, 360.0) * M_PI / 180.0;
   c.belief_passes = params.Integer("belief_passes", c.belief_passes, 0, DpmPredictor::kMaxPasses);
   c.median_frames = params.Integer("median_frames", c.median_frames, 1, MedianWindow::kMax);
+  c.max_rise_rate = params.Number("max_rise_deg_s", c.max_rise_rate * 180.0 / M_PI, 0.0, 1e5) * M_PI / 180.0;
   const std::string model = params.Text("model", "");
   if (model.empty())
     throw ConfigError(params.source() + ": controller 'dpm_stopper' needs parameter 'model' (a file from `slipsim train`)");

@@ -6,6 +6,13 @@
 // l (`lookahead`, default 19) trades latency compensation (small l: overshoot) against undershoot.
 // `median_frames` > 1 decides on the median of v[l] over the latest frames instead (the dynamic
 // controllers' guard against single-frame outliers); the default 1 is the paper's rule.
+// The decision value starts at the slope's tilt when the slope hands over and rises at most
+// `max_rise_rate` per second (300 deg/s, about 2.6x the fastest free slip of the bundled objects,
+// 116 deg/s over 100 ms). The contact patch, a stripe along the object, looks the same after a half
+// turn, so an object tilted a degree or two against the slope reads like one just short of hanging
+// (the DPM has read 150 deg there, and it never saw angles below 13 deg); the ramp needs
+// (target - slope) / rate, 0.27 s for 90 deg, before such a misreading can close the gripper, and
+// by then the object has turned away from upright. 0 is the paper's rule (close on v[l] alone).
 // Optionally (`belief_passes` > 0) the MC-dropout 95 % band is published for the viewer.
 
 #include <memory>
@@ -22,6 +29,9 @@ struct DpmStopperConfig {
   double validation = 90.0 * M_PI / 180.0;  ///< [rad] predictions below this validate the grasp
   int belief_passes = 0;                    ///< MC-dropout passes per frame for the band (0 = none)
   int median_frames = 1;                    ///< v[l] decides as the median of this many latest frames
+  /// [rad/s] the decision value rises at most this fast, from the slope's tilt at the hand-over
+  /// (0 = no limit, the paper's rule). It follows v[l] down at once.
+  double max_rise_rate = 300.0 * M_PI / 180.0;
 };
 
 class DpmStopper final : public Stopper {
@@ -45,6 +55,9 @@ class DpmStopper final : public Stopper {
   MedianWindow decision_;       // v[l] of the latest frames
   std::uint64_t frames_ = 0;    // frames pushed (MC seed)
   bool predicted_ = false;      // a prediction of the current window exists
+  double max_rise_rate_;        // [rad/s]
+  double decision_value_ = 0.0; // [rad] what ShouldStop compares with the target
+  double last_frame_time_ = 0.0;  // [s] robot time of the latest fresh frame
 };
 
 /// Reads `model` (a model file from `slipsim train`; required), `lookahead`, `validation_deg`,

@@ -33,6 +33,7 @@ DpmStopperConfig Config(double target_deg, int lookahead) {
   DpmStopperConfig c;
   c.stopper.target = target_deg * kDeg;
   c.lookahead = lookahead;
+  c.max_rise_rate = 0.0;  // the paper's rule: v[l] alone decides
   return c;
 }
 
@@ -72,6 +73,28 @@ TEST(DpmStopperTest, AMedianOfSteadyPredictionsClosesOnTheSameTick) {
   EXPECT_EQ(RunUntilStop(median, obs), stop);
 }
 
+TEST(DpmStopperTest, TheRiseLimitRampsTheDecisionFromTheSlopeTilt) {
+  // v[19] = 83 deg from the first frame: with the limit the decision climbs from the 10 deg slope at
+  // 300 deg/s and reaches 80 deg (80 - 10) / 300 s = 0.233 s after the hand-over, within a frame
+  const auto obs = testing::MakeObservations({}, 300);
+  DpmStopper plain(RampModel(), Config(80.0, 19));
+  DpmStopperConfig c = Config(80.0, 19);
+  c.max_rise_rate = 300.0 * kDeg;
+  DpmStopper ramped(RampModel(), c);
+  const int first = RunUntilStop(plain, obs);
+  const int stop = RunUntilStop(ramped, obs);
+  ASSERT_GT(first, 0);
+  ASSERT_GT(stop, first);
+  const double hand_over = obs[first - 1].time;  // the plain rule closes on the first slip tick
+  EXPECT_NEAR(obs[stop].time - hand_over, 70.0 / 300.0, 0.011);
+  // the default is the limited rule
+  EXPECT_NEAR(DpmStopperConfig{}.max_rise_rate, 300.0 * kDeg, 1e-12);
+  // a limit faster than any frame step closes on the same tick as the paper's rule
+  c.max_rise_rate = 1e5 * kDeg;
+  DpmStopper fast(RampModel(), c);
+  EXPECT_EQ(RunUntilStop(fast, obs), first);
+}
+
 TEST(DpmStopperTest, ValidatesOnlyWhenPredictionsStayBelowTheThreshold) {
   const auto obs = testing::MakeObservations({}, 400);
   DpmStopperConfig c = Config(80.0, 19);
@@ -90,6 +113,7 @@ TEST(DpmStopperTest, FactoryReadsItsParameters) {
   EXPECT_THROW(MakeDpmStopper(ControllerParams({{"model", "memory:ramp"}, {"lookahead", "20"}}, "t")), ConfigError);
   EXPECT_THROW(MakeDpmStopper(ControllerParams({{"model", "memory:ramp"}, {"median_frames", "0"}}, "t")), ConfigError);
   EXPECT_THROW(MakeDpmStopper(ControllerParams({{"model", "memory:ramp"}, {"median_frames", "16"}}, "t")), ConfigError);
+  EXPECT_THROW(MakeDpmStopper(ControllerParams({{"model", "memory:ramp"}, {"max_rise_deg_s", "-1"}}, "t")), ConfigError);
   // with MC passes the band is published
   const auto obs = testing::MakeObservations({}, 20);
   c->Reset(RobotDescription{}, obs[0]);
