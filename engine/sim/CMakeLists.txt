@@ -9,6 +9,7 @@ add_library(slip_sim
   model_source_files.cpp
   model_assembly.cpp
   multibody_contact_solver.cpp
+  separated_pair_algorithm.cpp
   object_defaults.cpp
   palm_clearance.cpp
   pad_compliance.cpp

@@ -11,6 +11,7 @@
 #include "engine/core/config_error.h"
 #include "engine/sim/internal/bullet_bodies.h"
 #include "engine/sim/internal/multibody_contact_solver.h"
+#include "engine/sim/internal/separated_pair_algorithm.h"
 
 namespace slip {
 
@@ -31,8 +32,9 @@ void ValidateWorldConfig(const WorldConfig& c, const char* source) {
 }
 
 struct World::Impl {
+  explicit Impl(const WorldConfig& c) : config(c), collision_config(c.skip_separated_pairs) {}
   WorldConfig config;
-  btDefaultCollisionConfiguration collision_config;
+  internal::SlipCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   internal::MultiBodyContactSolver solver;
@@ -80,9 +82,9 @@ struct World::Impl {
   }
 };
 
-World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
+World::World(const WorldConfig& config) {
   ValidateWorldConfig(config, "WorldConfig");
-  impl_->config = config;
+  impl_ = std::make_unique<Impl>(config);
   btMultiBodyDynamicsWorld& w = impl_->world;
   w.setGravity(ToBt(config.gravity));
   btContactSolverInfo& info = w.getSolverInfo();
@@ -146,6 +148,7 @@ StepStatus World::Step() {
 
 double World::time() const { return static_cast<double>(impl_->steps) * impl_->config.dt; }
 int64_t World::step_count() const { return impl_->steps; }
+int64_t World::skipped_pair_checks() const { return impl_->collision_config.skipped_calls(); }
 bool World::failed() const { return !impl_->failure.empty(); }
 const std::string& World::failure() const { return impl_->failure; }
 int World::num_bodies() const { return static_cast<int>(impl_->bodies.size()); }

@@ -63,6 +63,9 @@ class World {
   StepStatus Step();
   double time() const;            // [s]
   int64_t step_count() const;
+  /// Narrowphase calls of convex pairs skipped because a distance bound proved the pair apart
+  /// (WorldConfig::skip_separated_pairs), all steps together.
+  int64_t skipped_pair_checks() const;
   bool failed() const;
   const std::string& failure() const;
 

@@ -19,6 +19,9 @@ struct WorldConfig {
   // Always true: btMultiBodyDynamicsWorld forces two friction directions per contact, which a
   // pinch grasp needs to resist torsion. Kept as a field so the summary states it.
   bool two_friction_directions = true;
+  // skip the narrowphase of convex pairs while a distance bound proves them apart (the same contacts,
+  // bit for bit; false: Bullet's default narrowphase on every overlapping pair)
+  bool skip_separated_pairs = true;
   double max_linear_speed = 20.0;                    // any body faster: runaway, episode failed [m/s]
   double max_angular_speed = 200.0;                  // [rad/s]
 };

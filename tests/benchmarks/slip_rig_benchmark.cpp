@@ -1,5 +1,6 @@
 // The slip scene of issue 3: UR5 (kinematic, servo at 125 Hz) + 2F-85 with tactile pads + an
-// object slipping freely, physics at 1 kHz. "real_time_factor" = simulated s per wall-clock s.
+// object slipping freely, physics at 1 kHz. "real_time_factor" = simulated s per wall-clock s;
+// "skipped_pairs_per_step": narrowphase calls skipped by the separation bound, per step.
 
 #include <benchmark/benchmark.h>
 
@@ -19,6 +20,7 @@ void BM_SlipRigStep(benchmark::State& state) {
   const int opening = *ActiveCalibration().OpeningUnits(id);
   config.object_urdf = ResolveObjectUrdf(id);
   config.world.solver_iterations = static_cast<int>(state.range(1));
+  config.world.skip_separated_pairs = state.range(2) != 0;
   SlipRig rig(config);
   // the paper's procedure up to the free slip: full grasp, open, slope
   rig.HoldObject(true);
@@ -32,10 +34,20 @@ void BM_SlipRigStep(benchmark::State& state) {
   drive.Command(10.0 * M_PI / 180.0);
   for (auto _ : state) benchmark::DoNotOptimize(drive.Step());
   state.counters["angle_deg"] = rig.truth().angle * 180.0 / M_PI;
+  state.counters["skipped_pairs_per_step"] =
+      static_cast<double>(rig.world().skipped_pair_checks()) / static_cast<double>(rig.world().step_count());
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SlipRigStep)->Args({0, 100})->Args({0, 50})->Args({1, 100})->Unit(benchmark::kMicrosecond);
+// args: object (0 train_b, 1 train_a), PGS iterations, skipping of separated pairs (1 on, 0 off)
+BENCHMARK(BM_SlipRigStep)
+    ->ArgNames({"object", "iterations", "skip"})
+    ->Args({0, 100, 1})
+    ->Args({0, 100, 0})
+    ->Args({0, 50, 1})
+    ->Args({1, 100, 1})
+    ->Args({1, 100, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace slip
