@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "engine/dpm/dpm_forward.h"
 
@@ -46,23 +48,26 @@ double PaperSigmaDeg(double target_deg) {
   return it == kPaper.end() ? -1.0 : it->second;
 }
 
-DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmDataset& dataset, const std::vector<DpmSample>& test,
-                       const DpmAnalysisConfig& c, const std::function<void(int, int)>& progress) {
+DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmWindowSet& test, const DpmAnalysisConfig& c,
+                       const std::function<void(int, int)>& progress) {
+  if (test.input != model.input)
+    throw std::invalid_argument(std::string("AnalyzeDpm: windows of input ") + DpmInputName(test.input) +
+                                ", the model reads " + DpmInputName(model.input));
+  if (test.truths.size() != test.size() * kDpmHorizon)
+    throw std::invalid_argument("AnalyzeDpm: the windows were gathered without their true angles");
   const auto t0 = std::chrono::steady_clock::now();
   DpmAnalysis a;
   a.test_windows = static_cast<int>(test.size());
   a.passes = c.passes;
   std::vector<int> demos;
-  for (const DpmSample& s : test) demos.push_back(s.demo);
+  for (const DpmSample& s : test.samples) demos.push_back(s.demo);
   std::sort(demos.begin(), demos.end());
   a.test_demos = static_cast<int>(std::unique(demos.begin(), demos.end()) - demos.begin());
 
-  const DpmFeatureTable features(dataset, model.input);
   DpmForward forward(model, c.passes);
   Eigen::MatrixXf window(model.features(), kDpmWindow);
   std::array<double, kDpmHorizon> pred{};
   DpmBelief belief;
-  double truth[kDpmHorizon], label[kDpmHorizon];
   const size_t n_targets = c.targets.size();
   std::vector<std::vector<double>> step19(n_targets), step19_mc(n_targets), all_steps(n_targets);
   std::vector<double> sigma_sum(n_targets, 0.0), covered(n_targets, 0.0);
@@ -74,10 +79,9 @@ DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmDataset& dataset, const s
 
   // every test window: deterministic prediction, then the MC belief (trunk once, head N times)
   for (size_t w = 0; w < test.size(); ++w) {
-    const DpmSample& s = test[w];
-    DpmWindowInput(features, s, model.normalization, window.data());
-    DpmWindowTargets(dataset, s, true, truth);
-    DpmWindowTargets(dataset, s, false, label);
+    DpmWindowInput(test, w, model.normalization, window.data());
+    const double* truth = test.Truths(w);
+    const double* label = test.Labels(w);
     forward.RunTrunk(window);
     forward.Deterministic(pred);
     forward.MonteCarlo(c.passes, c.seed + w, belief, 1.0);

@@ -14,6 +14,7 @@
 
 #include "engine/dpm/dpm_model.h"
 #include "engine/dpm/dpm_samples.h"
+#include "engine/dpm/dpm_window_set.h"
 
 namespace slip {
 
@@ -59,9 +60,10 @@ struct DpmAnalysis {
 
 DpmErrorStats DpmErrorStatistics(std::vector<double> errors);
 
-/// Runs the analysis on `test` (examples of the dataset); `progress(done, total)` per window.
-DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmDataset& dataset, const std::vector<DpmSample>& test,
-                       const DpmAnalysisConfig& config, const std::function<void(int, int)>& progress = {});
+/// Runs the analysis on `test`, the windows gathered with their true angles (DpmGatherTargets::kLabelsAndTruth)
+/// for the model's input; throws std::invalid_argument otherwise. `progress(done, total)` per window.
+DpmAnalysis AnalyzeDpm(const DpmModel& model, const DpmWindowSet& test, const DpmAnalysisConfig& config,
+                       const std::function<void(int, int)>& progress = {});
 
 /// The paper's MC sigma at step 19 per target angle [deg] (README "The paper's numbers"), or -1 where none.
 double PaperSigmaDeg(double target_deg);

@@ -122,7 +122,7 @@ DpmTrainResult TrainDpm(DpmDemoSource& source, const DpmTrainConfig& c, const Dp
     throw ConfigError(fmt::format("dataset: {} training and {} validation examples after balancing and split; "
                                   "collect more demonstrations",
                                   split.train.size(), split.validation.size()));
-  std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&split.train, &split.validation}, c.input);
+  std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&split.train, &split.validation}, c.input, DpmGatherTargets::kLabels);
   DpmModel& model = result.model;
   model.input = c.input;
   model.architecture = c.architecture;

@@ -10,7 +10,8 @@
 namespace slip {
 
 std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vector<const std::vector<DpmSample>*>& lists,
-                                           DpmInput input) {
+                                           DpmInput input, DpmGatherTargets targets) {
+  const bool truth = targets == DpmGatherTargets::kLabelsAndTruth;
   const size_t features = static_cast<size_t>(DpmFeatureCount(input));
   const DpmDatasetIndex& index = source.index();
   std::vector<DpmWindowSet> sets(lists.size());
@@ -22,6 +23,7 @@ std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vec
     sets[l].samples = list;
     sets[l].inputs.resize(list.size() * kDpmWindow * features);
     sets[l].labels.resize(list.size() * kDpmHorizon);
+    if (truth) sets[l].truths.resize(list.size() * kDpmHorizon);
     for (size_t i = 0; i < list.size(); ++i) {
       const DpmSample& s = list[i];
       if (s.demo < 0 || s.demo >= static_cast<int>(index.demos.size()) || s.t < kDpmWindow - 1 ||
@@ -49,6 +51,8 @@ std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vec
       DpmFrameFeatures(input, demo->Frame(t - kDpmWindow + 1 + k), baseline,
                        &set.inputs[(i * kDpmWindow + static_cast<size_t>(k)) * features]);
     std::copy_n(demo->label_angle.begin() + t, kDpmHorizon, set.labels.begin() + static_cast<long>(i * kDpmHorizon));
+    if (truth)
+      std::copy_n(demo->true_angle.begin() + t, kDpmHorizon, set.truths.begin() + static_cast<long>(i * kDpmHorizon));
   }
   return sets;
 }

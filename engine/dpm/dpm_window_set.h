@@ -12,11 +12,15 @@
 
 namespace slip {
 
+/// Which targets DpmGatherWindows keeps: the labels (training), or the true angles too (analysis).
+enum class DpmGatherTargets { kLabels, kLabelsAndTruth };
+
 struct DpmWindowSet {
   DpmInput input = DpmInput::kTaxels;
   std::vector<DpmSample> samples;
   std::vector<float> inputs;     // [samples, kDpmWindow, features()] DpmFrameFeatures, not normalized
   std::vector<double> labels;    // [samples, kDpmHorizon] label angles of frames t..t+19 [rad]
+  std::vector<double> truths;    // [samples, kDpmHorizon] true angles of frames t..t+19 [rad] (kLabelsAndTruth)
 
   size_t size() const { return samples.size(); }
   int features() const { return DpmFeatureCount(input); }
@@ -25,12 +29,13 @@ struct DpmWindowSet {
     return &inputs[(i * kDpmWindow + static_cast<size_t>(k)) * static_cast<size_t>(features())];
   }
   const double* Labels(size_t i) const { return &labels[i * kDpmHorizon]; }
+  const double* Truths(size_t i) const { return &truths[i * kDpmHorizon]; }
 };
 
-/// One window set per list, in the lists' order, with `input`'s features; every demo is read at most
-/// once (ascending).
+/// One window set per list, in the lists' order, with `input`'s features and `targets`; every demo is
+/// read at most once (ascending).
 std::vector<DpmWindowSet> DpmGatherWindows(DpmDemoSource& source, const std::vector<const std::vector<DpmSample>*>& lists,
-                                           DpmInput input);
+                                           DpmInput input, DpmGatherTargets targets);
 
 /// Mean and standard deviation (floored at DpmFeatureScaleFloor / 1e-3 rad) of the inputs and targets of `train`
 /// (the same sums in the same order as the feature-table overload in dpm_samples.h).

@@ -26,3 +26,8 @@ add_test(NAME slip_dpm_stream_memory
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dpm_stream_memory_test.sh $<TARGET_FILE:slip_dpm_synthetic_dataset>
     $<TARGET_FILE:slipsim_train> 2000 8000 150 60)
 set_tests_properties(slip_dpm_stream_memory PROPERTIES LABELS slow TIMEOUT 300)
+# The same for slipsim analyze: its peak RSS on the balanced windows of 2,000 and 8,000 synthetic demos
+add_test(NAME slip_dpm_analyze_memory
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dpm_analyze_memory_test.sh $<TARGET_FILE:slip_dpm_synthetic_dataset>
+    $<TARGET_FILE:slipsim_train> $<TARGET_FILE:slipsim> 2000 8000 150 60)
+set_tests_properties(slip_dpm_analyze_memory PROPERTIES LABELS slow TIMEOUT 300)

@@ -70,7 +70,7 @@ TEST(DpmTraining, LossOnTheValidationWindowsMatchesTheEpochsRecord) {
   t.architecture.dropout = 0.0;
   const DpmTrainResult r = TrainDpm(ds, t);
   DpmInMemorySource source(ds);
-  const DpmWindowSet validation = DpmGatherWindows(source, {&r.data.split.validation}, r.model.input)[0];
+  const DpmWindowSet validation = DpmGatherWindows(source, {&r.data.split.validation}, r.model.input, DpmGatherTargets::kLabels)[0];
   double rmse = 0.0;
   const double loss = DpmEvaluateLoss(r.model, validation, &rmse);
   // the Eigen forward pass against LibTorch's: the same loss to float precision

@@ -50,7 +50,7 @@ TEST_P(DpmWindowSetInputs, GathersTheFeatureTablesWindowsReadingEachDemoOnce) {
   const std::vector<DpmSample> first = {{3, 30}, {0, 4}, {3, 5}, {1, 20}};
   const std::vector<DpmSample> second = {{1, 30}, {0, 10}, {3, 40}};
   CountingSource source(ds);
-  const std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&first, &second}, input);
+  const std::vector<DpmWindowSet> sets = DpmGatherWindows(source, {&first, &second}, input, DpmGatherTargets::kLabelsAndTruth);
   ASSERT_EQ(sets.size(), 2u);
   EXPECT_EQ(sets[0].input, input);
   EXPECT_EQ(sets[0].samples, first);
@@ -75,8 +75,12 @@ TEST_P(DpmWindowSetInputs, GathersTheFeatureTablesWindowsReadingEachDemoOnce) {
       EXPECT_TRUE(SameBits(from_set.data(), from_table.data(), from_set.size())) << l << " " << i;
       DpmWindowTargets(ds, s, false, targets);
       for (int k = 0; k < kDpmHorizon; ++k) EXPECT_EQ(sets[l].Labels(i)[k], targets[k]);
+      DpmWindowTargets(ds, s, true, targets);  // the test data's truth is 0.01 rad off the label
+      for (int k = 0; k < kDpmHorizon; ++k) EXPECT_EQ(sets[l].Truths(i)[k], targets[k]);
     }
   }
+  // training keeps the labels only
+  EXPECT_TRUE(DpmGatherWindows(source, {&first}, input, DpmGatherTargets::kLabels)[0].truths.empty());
 }
 
 TEST_P(DpmWindowSetInputs, NormalizationEqualsTheFeatureTables) {
@@ -87,7 +91,7 @@ TEST_P(DpmWindowSetInputs, NormalizationEqualsTheFeatureTables) {
   for (const DpmSample& s : DpmAllWindows(ds))
     if (s.demo != 1) train.push_back(s);
   DpmInMemorySource source(ds);
-  const DpmNormalization a = DpmComputeNormalization(DpmGatherWindows(source, {&train}, input)[0]);
+  const DpmNormalization a = DpmComputeNormalization(DpmGatherWindows(source, {&train}, input, DpmGatherTargets::kLabels)[0]);
   const DpmNormalization b = DpmComputeNormalization(ds, table, train);
   EXPECT_EQ(a.input_mean, b.input_mean);
   EXPECT_EQ(a.input_scale, b.input_scale);
@@ -111,7 +115,7 @@ TEST(DpmWindowSet, AnExampleOutsideTheDatasetIsAnError) {
   const std::vector<DpmSample> no_demo = {{4, 10}};
   const std::vector<DpmSample> too_early = {{1, kDpmWindow - 2}};
   for (const auto* list : {&past_end, &no_demo, &too_early})
-    EXPECT_THROW(DpmGatherWindows(source, {list}, DpmInput::kTaxels), ConfigError);
+    EXPECT_THROW(DpmGatherWindows(source, {list}, DpmInput::kTaxels, DpmGatherTargets::kLabels), ConfigError);
 }
 
 }  // namespace

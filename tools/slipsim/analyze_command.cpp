@@ -12,9 +12,11 @@
 
 #include "engine/core/config_error.h"
 #include "engine/dpm/dpm_analysis.h"
-#include "engine/dpm/dpm_dataset_file.h"
+#include "engine/dpm/dpm_dataset_reader.h"
 #include "engine/dpm/dpm_samples.h"
+#include "engine/dpm/dpm_window_set.h"
 #include "engine/dpm/dpm_weight_file.h"
+#include "tools/slipsim/peak_rss.h"
 #include "tools/slipsim/progress_line.h"
 #include "slip_build_info.h"
 
@@ -35,7 +37,7 @@ struct AnalyzeOptions {
 };
 
 // the data configuration the model was trained with (its test split), from the model's metadata
-DpmDataConfig TrainedDataConfig(const DpmModel& model, const DpmDataset& ds, const std::string& model_file,
+DpmDataConfig TrainedDataConfig(const DpmModel& model, const DpmDatasetIndex& ds, const std::string& model_file,
                                 const std::string& data_file) {
   const Json j = Json::parse(model.metadata_json, nullptr, false);
   if (!j.contains("training")) throw ConfigError(model_file + ": model metadata: no training record (use --split all)");
@@ -151,15 +153,18 @@ void WriteOutputs(const DpmAnalysis& a, const std::filesystem::path& dir, Json& 
 
 void RunAnalyze(const AnalyzeOptions& o) {
   const auto model = LoadDpmModel(o.model);
-  const DpmDataset ds = ReadDpmDataset(o.data);
+  // the file's index, then only the demos that hold a window (the dataset is never read whole)
+  DpmDatasetReader reader(o.data);
+  const DpmDatasetIndex& index = reader.index();
   std::vector<DpmSample> windows;
   if (o.split == "all") {
-    windows = DpmBalance(ds, DpmAllWindows(ds), DpmBalanceConfig{}, 1);
+    windows = DpmBalanceAllWindows(index, DpmBalanceConfig{}, 1);
   } else {
-    const DpmPreparedData d = PrepareDpmData(ds, TrainedDataConfig(*model, ds, o.model, o.data));
+    const DpmPreparedData d = PrepareDpmData(index, TrainedDataConfig(*model, index, o.model, o.data));
     windows = o.split == "validation" ? d.split.validation : d.split.test;
   }
   if (windows.empty()) throw ConfigError(o.data + ": no " + o.split + " windows to analyze");
+  const DpmWindowSet test = DpmGatherWindows(reader, {&windows}, model->input, DpmGatherTargets::kLabelsAndTruth)[0];
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw ConfigError(o.out + ": cannot create the folder: " + ec.message());
@@ -168,10 +173,12 @@ void RunAnalyze(const AnalyzeOptions& o) {
   c.passes = o.passes;
   c.seed = o.seed;
   ProgressLine bar(!o.quiet);
-  const DpmAnalysis a = AnalyzeDpm(*model, ds, windows, c, [&](int done, int total) { bar.Update("analyze", done, total); });
+  const DpmAnalysis a = AnalyzeDpm(*model, test, c, [&](int done, int total) { bar.Update("analyze", done, total); });
   bar.Finish();
   Json j{{"model", o.model}, {"data", o.data}, {"split", o.split}};
   WriteOutputs(a, o.out, j);
+  // after the analysis, before the plots (a child process): the windows' memory, not the file's
+  j["peak_rss_bytes"] = PeakRssBytes();
 
   // plots (matplotlib); everything else is written already
   bool plotted = false;

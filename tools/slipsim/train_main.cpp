@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -17,6 +16,7 @@
 #include "engine/dpm/dpm_training.h"
 #include "engine/dpm/dpm_weight_file.h"
 #include "tools/slipsim/cli_main.h"
+#include "tools/slipsim/peak_rss.h"
 #include "slip_build_info.h"
 #include "tools/slipsim/progress_line.h"
 #include "tools/slipsim/train_command.h"
@@ -26,13 +26,6 @@ namespace slip::cli {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-// this process's peak resident set so far [bytes]
-double PeakRssBytes() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux reports KiB
-}
 
 void RunTrain(const TrainOptions& o) {
   if (!o.sweep.empty()) {
