@@ -9,6 +9,7 @@
 #include "engine/scenario/calibration.h"
 #include "engine/scenario/slip_procedure.h"
 #include "engine/sim/tool_rotation_drive.h"
+#include "tests/support/rig_free_slip.h"
 
 namespace slip {
 namespace {
@@ -22,16 +23,8 @@ void BM_SlipRigStep(benchmark::State& state) {
   config.world.solver_iterations = static_cast<int>(state.range(1));
   config.world.skip_separated_pairs = state.range(2) != 0;
   SlipRig rig(config);
-  // the paper's procedure up to the free slip: full grasp, open, slope
-  rig.HoldObject(true);
-  rig.CommandGripper(255, 255, 255);
-  for (int i = 0; i < 300; ++i) rig.Step();
-  rig.HoldObject(false);
-  for (int i = 0; i < 300; ++i) rig.Step();
-  rig.CommandGripper(static_cast<uint8_t>(rig.gripper_status().g_po - opening), 0, 255);
-  for (int i = 0; i < 300; ++i) rig.Step();
   ToolRotationDrive drive(rig);
-  drive.Command(10.0 * M_PI / 180.0);
+  testing::StartFreeSlip(rig, drive, opening);
   for (auto _ : state) benchmark::DoNotOptimize(drive.Step());
   state.counters["angle_deg"] = rig.truth().angle * 180.0 / M_PI;
   state.counters["skipped_pairs_per_step"] =

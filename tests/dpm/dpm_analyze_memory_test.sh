@@ -8,10 +8,11 @@
 # the limit allows the index (8 bytes per frame) with a wide margin.
 #   dpm_analyze_memory_test.sh GENERATOR SLIPSIM_TRAIN SLIPSIM SMALL LARGE FRAMES LIMIT_MIB
 set -euo pipefail
+# shellcheck source=tests/dpm/memory_growth.sh
+source "$(dirname "$0")/memory_growth.sh"
 gen="$1" train="$2" slipsim="$3" small="$4" large="$5" frames="$6" limit_mib="$7"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
-calc() { awk "BEGIN { printf \"%.1f\", $1 }"; }
 
 "$gen" "$dir/small.h5" "$small" "$frames" 7
 "$gen" "$dir/large.h5" "$large" "$frames" 8
@@ -33,10 +34,4 @@ peak_of() {  # file -> prints peak_rss_bytes
 
 a="$(peak_of "$dir/small.h5")"
 b="$(peak_of "$dir/large.h5")"
-growth_mib=$(calc "($b - $a) / 1048576")
-full_load_mib=$(calc "($large - $small) * $frames * 180 / 1048576")
-echo "peak RSS grew by $growth_mib MiB from $small to $large demos (limit $limit_mib MiB; a whole load would add ~$full_load_mib MiB)" >&2
-if awk "BEGIN { exit !($growth_mib > $limit_mib) }"; then
-  echo "FAIL: analysis memory grows with the number of demonstrations" >&2
-  exit 1
-fi
+check_memory_growth analysis "$small" "$large" "$a" "$b" "$frames" 180 "$limit_mib"

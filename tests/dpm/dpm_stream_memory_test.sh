@@ -7,11 +7,12 @@
 #   dpm_stream_memory_test.sh GENERATOR SLIPSIM_TRAIN SMALL LARGE FRAMES LIMIT_MIB [KEEP_DIR]
 # The same script measures a big file (README "Datasets and the DPM"): e.g. SMALL=2000 LARGE=20000 FRAMES=700.
 set -euo pipefail
+# shellcheck source=tests/dpm/memory_growth.sh
+source "$(dirname "$0")/memory_growth.sh"
 gen="$1" train="$2" small="$3" large="$4" frames="$5" limit_mib="$6"
 keep=0
 if [[ $# -ge 7 ]]; then dir="$7" keep=1; else dir="$(mktemp -d)"; trap 'rm -rf "$dir"' EXIT; fi
 mkdir -p "$dir"
-calc() { awk "BEGIN { printf \"%.1f\", $1 }"; }
 
 peak_of() {  # demos -> prints "peak_rss_bytes seconds_per_epoch data_seconds"
   local n="$1" f="$dir/synthetic_$1.h5"
@@ -39,10 +40,4 @@ peak_of() {  # demos -> prints "peak_rss_bytes seconds_per_epoch data_seconds"
 
 a="$(peak_of "$small")"
 b="$(peak_of "$large")"
-growth_mib=$(calc "($b - $a) / 1048576")
-full_load_mib=$(calc "($large - $small) * $frames * 370 / 1048576")
-echo "peak RSS grew by $growth_mib MiB from $small to $large demos (limit $limit_mib MiB; a whole load would add ~$full_load_mib MiB)" >&2
-if awk "BEGIN { exit !($growth_mib > $limit_mib) }"; then
-  echo "FAIL: training memory grows with the number of demonstrations" >&2
-  exit 1
-fi
+check_memory_growth training "$small" "$large" "$a" "$b" "$frames" 370 "$limit_mib"

@@ -10,6 +10,7 @@
 #include "engine/sim/urdf_loader.h"
 #include "engine/sim/world.h"
 #include "tests/support/inline_urdf.h"
+#include "tests/support/rig_free_slip.h"
 
 namespace slip {
 namespace {
@@ -83,21 +84,14 @@ struct RigRun {
   int64_t skipped = 0;
 };
 
-// the paper's procedure on Training B up to a free slip of 2 s (as the rig benchmark runs it)
+// the paper's procedure on Training B at 5 units (its calibrated opening), then a free slip of 2 s
 RigRun SlipOnce(bool skip) {
   SlipRigConfig config;
   config.object_urdf = ResolveObjectUrdf("train_b");
   config.world.skip_separated_pairs = skip;
   SlipRig rig(config);
-  rig.HoldObject(true);
-  rig.CommandGripper(255, 255, 255);
-  for (int i = 0; i < 300; ++i) rig.Step();
-  rig.HoldObject(false);
-  for (int i = 0; i < 300; ++i) rig.Step();
-  rig.CommandGripper(static_cast<uint8_t>(rig.gripper_status().g_po - 5), 0, 255);
-  for (int i = 0; i < 300; ++i) rig.Step();
   ToolRotationDrive drive(rig);
-  drive.Command(10.0 * kDeg);
+  testing::StartFreeSlip(rig, drive, 5);
   RigRun run;
   for (int i = 0; i < 2000; ++i) {
     EXPECT_EQ(drive.Step(), StepStatus::kOk);
