@@ -14,13 +14,13 @@ DpmStopper::DpmStopper(std::shared_ptr<const DpmModel> model, const DpmStopperCo
       decision_(config.median_frames),
       max_rise_rate_(config.max_rise_rate) {}
 
-void DpmStopper::ResetEstimator(const RobotDescription&, const Observation& first) {
+void DpmStopper::ResetEstimator(const RobotDescription& robot, const Observation& first) {
   predictor_.Reset(first.tactile_baseline);
   frames_ = 0;
   predicted_ = false;
   decision_.Reset();
   decision_value_ = config_.grasp.slope;
-  last_frame_time_ = first.time;
+  frame_period_ = 1.0 / robot.tactile_rate_hz;
 }
 
 void DpmStopper::Update(const Observation& obs) noexcept {
@@ -41,9 +41,8 @@ void DpmStopper::Update(const Observation& obs) noexcept {
   } else if (!procedure().slipping()) {
     decision_value_ = config_.grasp.slope;
   } else {
-    decision_value_ = std::min(median, decision_value_ + max_rise_rate_ * (obs.time - last_frame_time_));
+    decision_value_ = std::min(median, decision_value_ + max_rise_rate_ * frame_period_);
   }
-  last_frame_time_ = obs.time;
   if (belief_passes_ > 0) {
     const DpmBelief& b = predictor_.Belief(belief_passes_, frames_);
     telemetry_.has_band = true;

@@ -30,7 +30,9 @@ struct DpmStopperConfig {
   int belief_passes = 0;                    ///< MC-dropout passes per frame for the band (0 = none)
   int median_frames = 1;                    ///< v[l] decides as the median of this many latest frames
   /// [rad/s] the decision value rises at most this fast, from the slope's tilt at the hand-over
-  /// (0 = no limit, the paper's rule). It follows v[l] down at once.
+  /// (0 = no limit, the paper's rule): by rate / tactile_rate_hz per fresh frame, so that the sensor's
+  /// frames, not the robot's clock, pace it (the same on the simulator and on the bridge). It follows
+  /// v[l] down at once.
   double max_rise_rate = 300.0 * M_PI / 180.0;
 };
 
@@ -57,7 +59,7 @@ class DpmStopper final : public Stopper {
   bool predicted_ = false;      // a prediction of the current window exists
   double max_rise_rate_;        // [rad/s]
   double decision_value_ = 0.0; // [rad] what ShouldStop compares with the target
-  double last_frame_time_ = 0.0;  // [s] robot time of the latest fresh frame
+  double frame_period_ = 0.01;  // [s] the tactile frame period: the rise per fresh frame is rate x period
 };
 
 /// Reads `model` (a model file from `slipsim train`; required), `lookahead`, `validation_deg`,
