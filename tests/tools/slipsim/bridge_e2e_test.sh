@@ -39,12 +39,14 @@ case $CONTROLLER in
   timed_stopper) params=(--controller timed_stopper --param close_after_s=0.3) ;;
   dpm_stopper)
     # the shipped model where the tree has one (tools/run reproduce), else a DPM of fixed output
-    # (v[k] = 0.5 + 0.05 k rad: the stop falls on the first tick of the slip at a 30 deg target)
+    # (v[k] = 0.5 + 0.05 k rad: with the paper's rule, max_rise_deg_s=0, the stop falls on the first
+    # tick of the slip at a 30 deg target; the default rise limit would put it 7 frames later, on
+    # whichever tick the ramp reaches the target, where the two latencies above can add up to 2 ticks)
     if [ -f "$SRC/out/reproduce/model.weights.json" ]; then
       params=(--param "model=$SRC/out/reproduce/model.pt")
     else
       "$MODEL_WRITER" "$TMP/fixed.weights.json" || exit 1
-      params=(--param "model=$TMP/fixed.weights.json" --param target_deg=30)
+      params=(--param "model=$TMP/fixed.weights.json" --param target_deg=30 --param max_rise_deg_s=0)
     fi ;;
   *) echo "unknown controller $CONTROLLER"; exit 2 ;;
 esac
