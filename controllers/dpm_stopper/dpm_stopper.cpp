@@ -1,5 +1,8 @@
 #include "controllers/dpm_stopper/dpm_stopper.h"
 
+#include <algorithm>
+#include <string>
+
 #include "controllers/dpm_stopper/dpm_model_cache.h"
 #include "engine/core/config_error.h"
 
@@ -20,6 +23,9 @@ void DpmStopper::ResetEstimator(const RobotDescription& robot, const Observation
   predicted_ = false;
   decision_.Reset();
   decision_value_ = config_.grasp.slope;
+  if (!(robot.tactile_rate_hz > 0.0))
+    throw ConfigError("dpm_stopper: the robot reports no tactile frame rate (" + std::to_string(robot.tactile_rate_hz) +
+                      " Hz); the rise limit steps once per frame");
   frame_period_ = 1.0 / robot.tactile_rate_hz;
 }
 

@@ -63,7 +63,7 @@ class DpmStopper final : public Stopper {
 };
 
 /// Reads `model` (a model file from `slipsim train`; required), `lookahead`, `validation_deg`,
-/// `belief_passes`, `median_frames` and the stopper keys.
+/// `belief_passes`, `median_frames`, `max_rise_deg_s` and the stopper keys.
 std::unique_ptr<Controller> MakeDpmStopper(const ControllerParams& params);
 
 }  // namespace slip
