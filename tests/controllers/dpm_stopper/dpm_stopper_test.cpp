@@ -93,6 +93,10 @@ TEST(DpmStopperTest, TheRiseLimitRampsTheDecisionFromTheSlopeTilt) {
   c.max_rise_rate = 1e5 * kDeg;
   DpmStopper fast(RampModel(), c);
   EXPECT_EQ(RunUntilStop(fast, obs), first);
+  // the ramp steps once per frame: a robot without a frame rate is refused
+  RobotDescription no_rate;
+  no_rate.tactile_rate_hz = 0.0;
+  EXPECT_THROW(ramped.Reset(no_rate, obs[0]), ConfigError);
 }
 
 TEST(DpmStopperTest, ValidatesOnlyWhenPredictionsStayBelowTheThreshold) {
