@@ -10,9 +10,10 @@
 #      calibration (the openings of step 2 and the chosen l) to out/reproduce/calibration.yaml;
 #      every later step reads it ($SLIPSIM_CALIBRATION)
 #   7. evaluate the stopping experiment on all eight objects (DPM, oracle and timed baselines; Fig. 8)
-#   8. the dynamic experiments (keep orientation, centrifugal) and the headless benchmark
-#   9. frame strips of each experiment (headless EGL)
-#  10. the report: out/report/index.html
+#   8. train the paper's input (the raw taxels) on the same data, stop at 90 deg on all eight objects
+#   9. the dynamic experiments (keep orientation, centrifugal) with that model, and the headless benchmark
+#  10. frame strips of each experiment (headless EGL)
+#  11. the report: out/report/index.html
 # Results go to out/reproduce/. A step whose inputs (its command line, the slipsim binary and the
 # files it reads) are unchanged since its last successful run is reused: its stamp file holds the
 # inputs' hash. REPRODUCE_FORCE=1 reruns everything.
@@ -140,12 +141,15 @@ paper_input() {
     --seed "$seed" --jobs "$jobs" --json > "$out/paper_input/stopping.json"
 }
 
+# the dynamic experiments turn Training B, a training object, through the low angles of the hold, which
+# the paper's input reads more sharply on the training objects (test split, step 19 at 20 / 40 deg); the
+# patch moments are the default for the stopping experiment, six of whose objects the DPM never saw
 dynamic() {
   mkdir -p "$out/dynamic"
   for scene in "$root"/scenes/dynamic/*.yaml; do
     local stem
     stem=$(basename "$scene" .yaml)
-    "$slipsim" run "$scene" --set "controller.params.model=$out/model.pt" --json \
+    "$slipsim" run "$scene" --set "controller.params.model=$out/paper_input/model.pt" --json \
       --csv "$out/dynamic/$stem.csv" > "$out/dynamic/$stem.json"
   done
   "$slipsim" bench --model "$out/model.pt" --json > "$out/bench.json"
@@ -153,10 +157,12 @@ dynamic() {
 
 strips() {
   mkdir -p "$out/strips"
+  local scene stem model
   for scene in "$root/scenes/stop/stop_train_b.yaml" "$root"/scenes/dynamic/*.yaml; do
-    local stem
     stem=$(basename "$scene" .yaml)
-    "$slipsim" render "$scene" --set "controller.params.model=$out/model.pt" --out "$out/strips/$stem" \
+    model="$out/model.pt"
+    [[ "$scene" == */dynamic/* ]] && model="$out/paper_input/model.pt"
+    "$slipsim" render "$scene" --set "controller.params.model=$model" --out "$out/strips/$stem" \
       --fps 10 --width 640 --height 480 --frames-strip 6 > /dev/null
   done
 }
@@ -178,9 +184,10 @@ step 7 "evaluate stopping at 90 deg, 8 objects x $trials trials, baselines; 45 a
   "$out/model.weights.json $calibration $root/assets/objects" -- evaluate
 step 8 "the paper's input (raw taxels): train, stop at 90 deg on 8 objects" paper_input \
   "$out/dataset.h5 $calibration $root/assets/objects" -- paper_input
-step 9 "dynamic experiments and the headless benchmark" dynamic "$out/model.weights.json $calibration $root/scenes" -- dynamic
+step 9 "dynamic experiments (the paper's input) and the headless benchmark" dynamic \
+  "$out/model.weights.json $out/paper_input/model.weights.json $calibration $root/scenes" -- dynamic
 step 10 "frame strips of the experiments (headless EGL)" strips \
-  "$out/model.weights.json $calibration $root/scenes $root/assets" -- strips
+  "$out/model.weights.json $out/paper_input/model.weights.json $calibration $root/scenes $root/assets" -- strips
 say "11/$total report"
 make_report
 say "done in $(( $(date +%s) - t_start )) s: $report/index.html"

@@ -28,7 +28,7 @@ experiment:
 controller:
   name: centrifugal_whip
   params:
-    model: out/reproduce/model.pt
+    model: out/reproduce/paper_input/model.pt   # the paper's raw-taxel input (tools/run reproduce step 8)
     ramp_acceleration_deg_s2: 180
     swing_deg: 540
 metrics: [final_angle_deg, offset_deg, max_angle_deg, stop_time_s, max_tool_rotation_deg, step_latency_p99_us, wall_time_s]

@@ -28,7 +28,7 @@ experiment:
 controller:
   name: hold_orientation
   params:
-    model: out/reproduce/model.pt
+    model: out/reproduce/paper_input/model.pt   # the paper's raw-taxel input (tools/run reproduce step 8)
     hold_tilt_deg: 30
     turn_deg: 92
     turn_rate_deg_s: 20

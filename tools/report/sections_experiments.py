@@ -187,7 +187,9 @@ def _dynamic(page, results, figures):
     for path in files:
         r = _load(path)
         stem = os.path.splitext(os.path.basename(path))[0]
+        model = r.get("params", {}).get("model", "")
         rows.append([r["scene"], r["controller"] + (" (ORACLE)" if r["oracle"] else ""),
+                     os.path.relpath(model, os.path.dirname(os.path.dirname(os.path.abspath(results)))) if model else "",
                      fmt(r["final_angle_deg"], 1), fmt(r["target_deg"], 0), fmt(r["offset_deg"], 1),
                      fmt(r["max_tool_rotation_deg"], 1), fmt(r.get("max_orientation_drift_deg"), 1),
                      fmt(r["real_time_factor"], 1)])
@@ -206,8 +208,11 @@ def _dynamic(page, results, figures):
             out = os.path.join(figures, stem + "_trace.png")
             _trace_figure(trace, r["scene"], out)
             page.figure(out, f"{r['scene']}: the object's world tilt, the tool's rotation and the DPM estimate.")
-    page.table(["scene", "controller", "final angle [deg]", "target [deg]", "offset [deg]", "max tool rotation [deg]",
-                "max orientation drift [deg]", "real-time factor"], rows)
+    page.paragraph("Both run Training B, a training object, with the model trained on the paper's input (the raw "
+                   "taxels, out/reproduce/paper_input): on the training objects it reads the hold's low angles more "
+                   "sharply than the patch moments, the default for the eight-object stopping experiment above.")
+    page.table(["scene", "controller", "model", "final angle [deg]", "target [deg]", "offset [deg]",
+                "max tool rotation [deg]", "max orientation drift [deg]", "real-time factor"], rows)
     page.table(["target", "measured", "verdict"], checks)
 
 
