@@ -23,10 +23,10 @@ void DpmStopper::ResetEstimator(const RobotDescription& robot, const Observation
   predicted_ = false;
   decision_.Reset();
   decision_value_ = config_.grasp.slope;
-  if (!(robot.tactile_rate_hz > 0.0))
+  if (max_rise_rate_ > 0.0 && !(robot.tactile_rate_hz > 0.0))
     throw ConfigError("dpm_stopper: the robot reports no tactile frame rate (" + std::to_string(robot.tactile_rate_hz) +
                       " Hz); the rise limit steps once per frame");
-  frame_period_ = 1.0 / robot.tactile_rate_hz;
+  frame_period_ = max_rise_rate_ > 0.0 ? 1.0 / robot.tactile_rate_hz : 0.0;
 }
 
 void DpmStopper::Update(const Observation& obs) noexcept {

@@ -57,6 +57,9 @@ DpmSplit DpmSplitByDemo(const DpmDataset& dataset, const std::vector<DpmSample>&
 DpmSplit DpmSplitByDemo(const DpmDatasetIndex& index, const std::vector<DpmSample>& samples,
                         const DpmSplitConfig& config, uint64_t seed);
 
+// The in-memory path below (a DpmDataset loaded whole: the feature table, its normalization, window inputs
+// and targets) is what the tests hold the streaming path of dpm_window_set.h to; no command uses it any more.
+
 /// Per-frame features (DpmFrameFeatures against each demo's baseline), computed once per dataset.
 class DpmFeatureTable {
  public:

@@ -19,7 +19,7 @@ slip_add_test(slip_dpm_randomized_collect_tests sim
   LIBS slip_dpm_randomization slip_sim slip_test_support)
 
 # Streaming training's memory: peak RSS of slipsim_train on 2,000 and 8,000 synthetic demos must not grow
-# with the demo count (a whole load would add ~320 MiB; the script's header says what it allows); ~25 s
+# with the demo count (a whole load would add ~320 MiB; the script's header says what it allows); ~8 s here
 add_executable(slip_dpm_synthetic_dataset dpm_synthetic_dataset.cpp)
 target_link_libraries(slip_dpm_synthetic_dataset PRIVATE slip_dpm_learning slip_core slip_options)
 add_test(NAME slip_dpm_stream_memory

@@ -208,9 +208,11 @@ def _dynamic(page, results, figures):
             out = os.path.join(figures, stem + "_trace.png")
             _trace_figure(trace, r["scene"], out)
             page.figure(out, f"{r['scene']}: the object's world tilt, the tool's rotation and the DPM estimate.")
-    page.paragraph("Both run Training B, a training object, with the model trained on the paper's input (the raw "
-                   "taxels, out/reproduce/paper_input): on the training objects it reads the hold's low angles more "
-                   "sharply than the patch moments, the default for the eight-object stopping experiment above.")
+    if rows and all("paper_input" in row[2] for row in rows):
+        page.paragraph("Both run Training B, a training object, with the model trained on the paper's input (the raw "
+                       "taxels, out/reproduce/paper_input): on the training objects it reads the hold's low angles "
+                       "more sharply than the patch moments, the default for the eight-object stopping experiment "
+                       "above.")
     page.table(["scene", "controller", "model", "final angle [deg]", "target [deg]", "offset [deg]",
                 "max tool rotation [deg]", "max orientation drift [deg]", "real-time factor"], rows)
     page.table(["target", "measured", "verdict"], checks)

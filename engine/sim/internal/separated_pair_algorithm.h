@@ -61,7 +61,8 @@ class SeparatedPairAlgorithm final : public btCollisionAlgorithm {
 /// (the special pairs, sphere-sphere, box-box, convex-plane, keep Bullet's algorithms).
 class SlipCollisionConfiguration final : public btDefaultCollisionConfiguration {
  public:
-  /// `skip_separated_pairs` false: exactly Bullet's default configuration.
+  /// `skip_separated_pairs` false: Bullet's default algorithms for every pair (only the algorithm pool's
+  /// elements are sized for SeparatedPairAlgorithm either way).
   explicit SlipCollisionConfiguration(bool skip_separated_pairs);
   ~SlipCollisionConfiguration() override;
   btCollisionAlgorithmCreateFunc* getCollisionAlgorithmCreateFunc(int proxy_type0, int proxy_type1) override;
