@@ -30,4 +30,13 @@ void MultiBodyContactSolver::convertContacts(btPersistentManifold** manifolds, i
   btMultiBodyConstraintSolver::convertContacts(manifolds, count, info);
 }
 
+btScalar MultiBodyContactSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                                      btPersistentManifold** manifolds, int num_manifolds,
+                                                      btTypedConstraint** constraints, int num_constraints,
+                                                      const btContactSolverInfo& info, btIDebugDraw* debug_drawer) {
+  ++sweeps_;
+  return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds, num_manifolds,
+                                                           constraints, num_constraints, info, debug_drawer);
+}
+
 }  // namespace slip::internal

@@ -25,6 +25,8 @@ void ValidateWorldConfig(const WorldConfig& c, const char* source) {
   };
   if (!(c.dt > 0.0 && c.dt <= 0.01)) bad("dt", "the physics step must be in (0, 10] ms");
   if (c.solver_iterations < 1 || c.solver_iterations > 10000) bad("solver_iterations", "use 1..10000");
+  if (!(c.residual_threshold >= 0.0 && c.residual_threshold <= 1e-4))
+    bad("residual_threshold", "use 0..1e-4 N^2 s^2 (0: always run every iteration)");
   if (!c.gravity.allFinite()) bad("gravity", "must be finite");
   if (!(c.collision_margin > 0.0 && c.collision_margin <= 0.01)) bad("collision_margin", "use (0, 10] mm");
   if (!(c.linear_slop >= 0.0)) bad("linear_slop", "must be >= 0");
@@ -149,6 +151,7 @@ StepStatus World::Step() {
 double World::time() const { return static_cast<double>(impl_->steps) * impl_->config.dt; }
 int64_t World::step_count() const { return impl_->steps; }
 int64_t World::skipped_pair_checks() const { return impl_->collision_config.skipped_calls(); }
+int64_t World::solver_sweeps() const { return impl_->solver.sweeps(); }
 bool World::failed() const { return !impl_->failure.empty(); }
 const std::string& World::failure() const { return impl_->failure; }
 int World::num_bodies() const { return static_cast<int>(impl_->bodies.size()); }

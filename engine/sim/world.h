@@ -66,6 +66,8 @@ class World {
   /// Narrowphase calls of convex pairs skipped because a distance bound proved the pair apart
   /// (WorldConfig::skip_separated_pairs), all steps together.
   int64_t skipped_pair_checks() const;
+  /// The constraint solver's PGS sweeps so far, all steps and all of a step's solver calls together.
+  int64_t solver_sweeps() const;
   bool failed() const;
   const std::string& failure() const;
 

@@ -1,9 +1,12 @@
 // The slip scene of issue 3: UR5 (kinematic, servo at 125 Hz) + 2F-85 with tactile pads + an
 // object slipping freely, physics at 1 kHz. "real_time_factor" = simulated s per wall-clock s;
-// "skipped_pairs_per_step": narrowphase calls skipped by the separation bound, per step.
+// "skipped_pairs_per_step": narrowphase calls skipped by the separation bound, per step;
+// "pgs_sweeps_per_step": the solver's sweeps per step, all its calls together (the pinch takes nearly all;
+// a call with nothing to converge stops after one).
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 
 #include "engine/scenario/calibration.h"
@@ -22,6 +25,7 @@ void BM_SlipRigStep(benchmark::State& state) {
   config.object_urdf = ResolveObjectUrdf(id);
   config.world.solver_iterations = static_cast<int>(state.range(1));
   config.world.skip_separated_pairs = state.range(2) != 0;
+  config.world.residual_threshold = std::pow(10.0, -static_cast<double>(state.range(3)));
   SlipRig rig(config);
   ToolRotationDrive drive(rig);
   testing::StartFreeSlip(rig, drive, opening);
@@ -29,17 +33,23 @@ void BM_SlipRigStep(benchmark::State& state) {
   state.counters["angle_deg"] = rig.truth().angle * 180.0 / M_PI;
   state.counters["skipped_pairs_per_step"] =
       static_cast<double>(rig.world().skipped_pair_checks()) / static_cast<double>(rig.world().step_count());
+  state.counters["pgs_sweeps_per_step"] =
+      static_cast<double>(rig.world().solver_sweeps()) / static_cast<double>(rig.world().step_count());
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
 }
-// args: object (0 train_b, 1 train_a), PGS iterations, skipping of separated pairs (1 on, 0 off)
+// args: object (0 train_b, 1 train_a), PGS iterations, skipping of separated pairs (1 on, 0 off),
+// the solver's residual threshold 10^-residual [N^2 s^2] (12: the default)
 BENCHMARK(BM_SlipRigStep)
-    ->ArgNames({"object", "iterations", "skip"})
-    ->Args({0, 100, 1})
-    ->Args({0, 100, 0})
-    ->Args({0, 50, 1})
-    ->Args({1, 100, 1})
-    ->Args({1, 100, 0})
+    ->ArgNames({"object", "iterations", "skip", "residual"})
+    ->Args({0, 100, 1, 12})
+    ->Args({0, 100, 0, 12})
+    ->Args({0, 50, 1, 12})
+    ->Args({0, 100, 1, 10})
+    ->Args({0, 100, 1, 8})
+    ->Args({1, 100, 1, 12})
+    ->Args({1, 100, 0, 12})
+    ->Args({1, 100, 1, 8})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -70,3 +70,37 @@ TEST(MultibodyContactSolverTest, WithoutRollingFrictionTheBallRollsOnTheTableAsO
 
 }  // namespace
 }  // namespace slip
+
+namespace slip {
+namespace {
+
+// the ball resting on the multibody table for 100 steps: the solver's sweeps at a residual threshold
+int64_t RestingBallSweeps(double residual_threshold, int iterations) {
+  WorldConfig config;
+  config.solver_iterations = iterations;
+  config.residual_threshold = residual_threshold;
+  World world(config);
+  AddTable(world);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.0, 0.0, kTopZ + kRadius);
+  world.AddModel(LoadUrdfString(testing::SphereUrdf(0.1, kRadius), "ball.urdf"), X);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(world.Step(), StepStatus::kOk);
+  return world.solver_sweeps();
+}
+
+TEST(MultibodyContactSolverTest, CountsItsSweepsWhichATighterResidualRaisesUpToTheCap) {
+  // a cap of one sweep counts the solver's calls: every call sweeps at least once
+  const int64_t calls = RestingBallSweeps(1e-16, 1);
+  EXPECT_GE(calls, 100);
+  const int64_t loose = RestingBallSweeps(1e-4, 30);
+  const int64_t tight = RestingBallSweeps(1e-16, 30);
+  EXPECT_GE(loose, calls);
+  EXPECT_GT(tight, loose);
+  EXPECT_LE(tight, 30 * calls);
+  const int64_t capped = RestingBallSweeps(1e-16, 3);
+  EXPECT_LE(capped, 3 * calls);
+  EXPECT_LT(capped, tight);
+}
+
+}  // namespace
+}  // namespace slip

@@ -217,6 +217,11 @@ TEST(WorldTest, RejectsABadConfiguration) {
   WorldConfig config;
   config.dt = 0.0;
   EXPECT_THROW(World bad(config), ConfigError);
+  for (double residual : {-1e-12, 1e-3, std::nan("")}) {
+    WorldConfig c;
+    c.residual_threshold = residual;
+    EXPECT_THROW(World bad(c), ConfigError) << residual;
+  }
 }
 
 }  // namespace
