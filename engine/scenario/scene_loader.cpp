@@ -49,10 +49,12 @@ class SceneReader : public YamlReader {
 
 WorldConfig ReadWorld(const SceneReader& r, const YAML::Node& n, bool& ground) {
   WorldConfig w;
-  r.CheckMap(n, "world", {"dt_ms", "solver_iterations", "solver_residual", "gravity_m_per_s2", "collision_margin_mm", "ground"});
+  r.CheckMap(n, "world", {"dt_ms", "solver_iterations", "solver_residual", "solver_warm_start",
+                         "gravity_m_per_s2", "collision_margin_mm", "ground"});
   w.dt = r.Number(n, "dt_ms", w.dt * 1e3, 0.01, 10.0) * 1e-3;
   w.solver_iterations = static_cast<int>(r.Number(n, "solver_iterations", w.solver_iterations, 1, 10000));
   w.residual_threshold = r.Number(n, "solver_residual", w.residual_threshold, 0.0, 1e-4);
+  w.multibody_warm_start = r.Number(n, "solver_warm_start", w.multibody_warm_start, 0.0, 1.0);
   const auto g = r.OptionalNumbers(n, "gravity_m_per_s2", 3);
   if (!g.empty()) w.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
   w.collision_margin = r.Number(n, "collision_margin_mm", w.collision_margin * 1e3, 0.01, 10.0) * 1e-3;

@@ -27,7 +27,113 @@ void MultiBodyContactSolver::convertContacts(btPersistentManifold** manifolds, i
         std::clamp(RealRollingFriction(o0) * o1.getFriction() + RealRollingFriction(o1) * o0.getFriction(), -10.0, 10.0);
     for (int p = 0; p < m.getNumContacts(); ++p) m.getContactPoint(p).m_combinedRollingFriction = combined;
   }
+  // the points that persisted since the last solve (the collision pass refreshes a point a few times a
+  // step; a new point starts at lifetime 0)
+  matched_.clear();
+  if (warm_start_ > 0.0)
+    for (int i = 0; i < count; ++i)
+      for (int p = 0; p < manifolds[i]->getNumContacts(); ++p) {
+        const btManifoldPoint& cp = manifolds[i]->getContactPoint(p);
+        for (size_t k = 0; k < last_.size(); ++k) {
+          const int recorded_life = last_[k].impulses.life_time;
+          if (last_[k].point != &cp || cp.getLifeTime() <= recorded_life ||
+              cp.getLifeTime() > recorded_life + kMaxRefreshesPerStep)
+            continue;
+          matched_.emplace_back(&cp, static_cast<int>(k));
+          break;
+        }
+      }
   btMultiBodyConstraintSolver::convertContacts(manifolds, count, info);
+}
+
+const MultiBodyContactSolver::PointImpulses* MultiBodyContactSolver::Matched(const btManifoldPoint* point) const {
+  for (const auto& [p, k] : matched_)
+    if (p == point) return &last_[static_cast<size_t>(k)].impulses;
+  return nullptr;
+}
+
+void MultiBodyContactSolver::StartFrom(btMultiBodySolverConstraint& row, btScalar impulse) {
+  row.m_appliedImpulse = impulse;
+  if (impulse == 0) return;
+  if (btMultiBody* mb = row.m_multiBodyA) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+    mb->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, row.m_deltaVelAindex, mb->getNumDofs() + 6);
+  } else if (row.m_solverBodyIdA >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+    if (const btRigidBody* rb = body.m_originalBody)
+      body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass() * rb->getLinearFactor(),
+                                row.m_angularComponentA, impulse);
+  }
+  if (btMultiBody* mb = row.m_multiBodyB) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
+    mb->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, row.m_deltaVelBindex, mb->getNumDofs() + 6);
+  } else if (row.m_solverBodyIdB >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+    if (const btRigidBody* rb = body.m_originalBody)
+      body.internalApplyImpulse(-row.m_contactNormal2 * body.internalGetInvMass() * rb->getLinearFactor(),
+                                -row.m_angularComponentB, -impulse);
+  }
+}
+
+btScalar MultiBodyContactSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
+                                                              btPersistentManifold** manifolds, int num_manifolds,
+                                                              btTypedConstraint** constraints, int num_constraints,
+                                                              const btContactSolverInfo& info, btIDebugDraw* debug_drawer) {
+  const btScalar r = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
+      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_drawer);
+  if (warm_start_ <= 0.0) return r;
+  const btScalar share = static_cast<btScalar>(warm_start_);
+  for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i) {
+    btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints[i];
+    const auto* cp = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
+    const PointImpulses* last = Matched(cp);
+    if (last == nullptr) continue;
+    StartFrom(normal, share * last->normal);
+    btMultiBodySolverConstraint& f1 = m_multiBodyFrictionContactConstraints[normal.m_frictionIndex];
+    StartFrom(f1, share * last->friction.dot(cp->m_lateralFrictionDir1));
+    if (normal.m_frictionIndex + 1 < m_multiBodyFrictionContactConstraints.size()) {
+      btMultiBodySolverConstraint& f2 = m_multiBodyFrictionContactConstraints[normal.m_frictionIndex + 1];
+      StartFrom(f2, share * last->friction.dot(cp->m_lateralFrictionDir2));
+    }
+  }
+  for (int i = 0; i < m_multiBodySpinningFrictionContactConstraints.size(); ++i) {
+    btMultiBodySolverConstraint& spin = m_multiBodySpinningFrictionContactConstraints[i];
+    const auto* cp = static_cast<const btManifoldPoint*>(
+        m_multiBodyNormalContactConstraints[spin.m_frictionIndex].m_originalContactPoint);
+    if (const PointImpulses* last = Matched(cp)) StartFrom(spin, share * last->spin);
+  }
+  for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
+    btMultiBodySolverConstraint& row = m_multiBodyNonContactConstraints[i];
+    if (row.m_orgConstraint) StartFrom(row, share * row.m_orgConstraint->getAppliedImpulse(row.m_orgDofIndex));
+  }
+  return r;
+}
+
+btScalar MultiBodyContactSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
+                                                               const btContactSolverInfo& info) {
+  if (warm_start_ > 0.0) {
+    const size_t first = recorded_.size();  // this solve's points start here
+    for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i) {
+      const btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints[i];
+      const auto* cp = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
+      recorded_.push_back({cp, {}});
+      PointImpulses& rec = recorded_.back().impulses;
+      rec.normal = normal.m_appliedImpulse;
+      rec.life_time = cp->getLifeTime();
+      // friction along this solve's directions, kept in the world: the next solve picks its own
+      rec.friction = m_multiBodyFrictionContactConstraints[normal.m_frictionIndex].m_appliedImpulse * cp->m_lateralFrictionDir1;
+      if (normal.m_frictionIndex + 1 < m_multiBodyFrictionContactConstraints.size())
+        rec.friction += m_multiBodyFrictionContactConstraints[normal.m_frictionIndex + 1].m_appliedImpulse *
+                        cp->m_lateralFrictionDir2;
+    }
+    for (int i = 0; i < m_multiBodySpinningFrictionContactConstraints.size(); ++i) {
+      const btMultiBodySolverConstraint& spin = m_multiBodySpinningFrictionContactConstraints[i];
+      recorded_[first + static_cast<size_t>(spin.m_frictionIndex)].impulses.spin = spin.m_appliedImpulse;
+    }
+  }
+  return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
 }
 
 btScalar MultiBodyContactSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,

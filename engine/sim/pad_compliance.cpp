@@ -29,15 +29,25 @@ double SeriesCompression(const PadComplianceConfig& pad, const SurfaceCompliance
 
 double SeriesForce(const PadComplianceConfig& pad, const SurfaceComplianceConfig& surface, double compression) {
   if (compression <= 0.0) return 0.0;
+  // the pad alone: its law, exactly; a skin in series takes part of the compression, so less force
+  const double pad_only = PadForce(pad, compression);
+  if (surface.max_compression <= 0.0) return pad_only;
   const double f_max = pad.max_force;
   if (compression >= SeriesCompression(pad, surface, f_max)) return f_max;
-  // the compression grows monotonically with the force: bisection to 1e-9 N
-  double lo = 0.0, hi = f_max;
-  for (int i = 0; i < 60 && hi - lo > 1e-9; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (SeriesCompression(pad, surface, mid) < compression ? lo : hi) = mid;
+  // the compression grows monotonically with the force: Newton's steps inside a shrinking bracket
+  // [lo, hi], a bisection where a step would leave it, to 1e-9 N
+  double lo = 0.0, hi = pad_only, f = pad_only;
+  for (int i = 0; i < 100; ++i) {
+    const double error = SeriesCompression(pad, surface, f) - compression;  // [m]
+    (error < 0.0 ? lo : hi) = f;
+    const double pad_slope = f <= pad.knee_force ? pad.soft_length / (pad.force_scale + f) : pad.stiff_length / f;
+    const double skin_slope = surface.max_compression / surface.force_scale * std::exp(-f / surface.force_scale);
+    double next = f - error / (pad_slope + skin_slope);  // [N]
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - f) < 1e-9 || hi - lo < 1e-9) return next;
+    f = next;
   }
-  return 0.5 * (lo + hi);
+  return f;
 }
 
 }  // namespace slip

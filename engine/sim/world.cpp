@@ -27,6 +27,7 @@ void ValidateWorldConfig(const WorldConfig& c, const char* source) {
   if (c.solver_iterations < 1 || c.solver_iterations > 10000) bad("solver_iterations", "use 1..10000");
   if (!(c.residual_threshold >= 0.0 && c.residual_threshold <= 1e-4))
     bad("residual_threshold", "use 0..1e-4 N^2 s^2 (0: always run every iteration)");
+  if (!(c.multibody_warm_start >= 0.0 && c.multibody_warm_start <= 1.0)) bad("multibody_warm_start", "use 0..1");
   if (!c.gravity.allFinite()) bad("gravity", "must be finite");
   if (!(c.collision_margin > 0.0 && c.collision_margin <= 0.01)) bad("collision_margin", "use (0, 10] mm");
   if (!(c.linear_slop >= 0.0)) bad("linear_slop", "must be >= 0");
@@ -39,7 +40,7 @@ struct World::Impl {
   internal::SlipCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  internal::MultiBodyContactSolver solver;
+  internal::MultiBodyContactSolver solver{config.multibody_warm_start};
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   std::vector<std::unique_ptr<BulletBody>> bodies;
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
@@ -137,6 +138,7 @@ void World::AddGroundPlane(double height, double friction) {
 StepStatus World::Step() {
   Impl& m = *impl_;
   if (!m.failure.empty()) return StepStatus::kFailed;
+  m.solver.BeginStep();
   m.world.stepSimulation(m.config.dt, 0, m.config.dt);
   ++m.steps;
   std::string problem = m.CheckState();

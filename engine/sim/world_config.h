@@ -14,8 +14,13 @@ struct WorldConfig {
   double linear_slop = 1e-5;                         // allowed penetration [m]
   double contact_erp = 0.2;                          // contact error reduction (rigid contacts) [-]
   double friction_erp = 0.2;                         // friction anchor error reduction [-]
-  double residual_threshold = 1e-12;                 // PGS early exit on the summed squared impulse change [N^2 s^2]
-  double warmstarting_factor = 0.85;                 // [-]
+  // PGS early exit: a sweep changed no multibody row's impulse by more than its square root (rigid-only
+  // rows: the sum of their squared changes) [N^2 s^2]
+  double residual_threshold = 1e-12;
+  double warmstarting_factor = 0.85;                 // rigid-rigid contacts start from this share of their last impulse [-]
+  // multibody rows (pad contacts with their friction and torsion, joint servos, mimic gears) start from this
+  // share of their impulse at the end of the last step (0: from zero, Bullet's multibody default) [-]
+  double multibody_warm_start = 1.0;
   // Always true: btMultiBodyDynamicsWorld forces two friction directions per contact, which a
   // pinch grasp needs to resist torsion. Kept as a field so the summary states it.
   bool two_friction_directions = true;

@@ -6,7 +6,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <string>
 
 #include "engine/scenario/calibration.h"
@@ -25,7 +24,7 @@ void BM_SlipRigStep(benchmark::State& state) {
   config.object_urdf = ResolveObjectUrdf(id);
   config.world.solver_iterations = static_cast<int>(state.range(1));
   config.world.skip_separated_pairs = state.range(2) != 0;
-  config.world.residual_threshold = std::pow(10.0, -static_cast<double>(state.range(3)));
+  config.world.multibody_warm_start = static_cast<double>(state.range(3));
   SlipRig rig(config);
   ToolRotationDrive drive(rig);
   testing::StartFreeSlip(rig, drive, opening);
@@ -38,18 +37,17 @@ void BM_SlipRigStep(benchmark::State& state) {
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
 }
-// args: object (0 train_b, 1 train_a), PGS iterations, skipping of separated pairs (1 on, 0 off),
-// the solver's residual threshold 10^-residual [N^2 s^2] (12: the default)
+// args: object (0 train_b, 1 train_a), PGS iterations, skipping of separated pairs (1 on, 0 off), the
+// solver's rows warm-started from the last step (1, the default) or started from zero (0, Bullet's default)
 BENCHMARK(BM_SlipRigStep)
-    ->ArgNames({"object", "iterations", "skip", "residual"})
-    ->Args({0, 100, 1, 12})
-    ->Args({0, 100, 0, 12})
-    ->Args({0, 50, 1, 12})
-    ->Args({0, 100, 1, 10})
-    ->Args({0, 100, 1, 8})
-    ->Args({1, 100, 1, 12})
-    ->Args({1, 100, 0, 12})
-    ->Args({1, 100, 1, 8})
+    ->ArgNames({"object", "iterations", "skip", "warm"})
+    ->Args({0, 100, 1, 1})
+    ->Args({0, 100, 1, 0})
+    ->Args({0, 100, 0, 1})
+    ->Args({0, 50, 1, 0})
+    ->Args({1, 100, 1, 1})
+    ->Args({1, 100, 1, 0})
+    ->Args({1, 100, 0, 1})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The register-mode free slips the experiments run (the paper's procedure at each training object's
 // shipped grid-searched opening) are converged in the step and the solver: the same times to 90 and
 // 150 deg at half the step and with the solver run to a far tighter residual; and a looser residual
-// (the speed setting of scenes' `solver_residual`) stays within 2 %.
+// stays within 2 %; and starting the solver's rows from zero instead of the last step's impulses gives the
+// same times.
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,7 @@ testing::SlipTimes CalibratedSlipTimes(const std::string& object, const WorldCon
   return testing::TimeToAngles(rig, [&] { drive.Step(); }, 10.0);
 }
 
-TEST(CalibratedSlipConvergenceTest, TrainingObjectsSlipTheSameAtHalfTheStepAndAtATighterOrLooserResidual) {
+TEST(CalibratedSlipConvergenceTest, TrainingObjectsSlipTheSameAtHalfTheStepATighterOrLooserResidualAndAColdStart) {
   const WorldConfig defaults;
   WorldConfig half_step = defaults;
   half_step.dt = 0.5e-3;
@@ -38,6 +39,8 @@ TEST(CalibratedSlipConvergenceTest, TrainingObjectsSlipTheSameAtHalfTheStepAndAt
   // the speed setting: a residual of 1e-8 stops the solver after about half the sweeps
   WorldConfig loose_solver = defaults;
   loose_solver.residual_threshold = 1e-8;
+  WorldConfig cold_start = defaults;  // every solver row from zero, Bullet's multibody default
+  cold_start.multibody_warm_start = 0.0;
   // measured at the shipped openings (train_a 3, train_b 5): the half step within 0.7 %, the tight solver
   // within 0.1 %, the loose one within 0.5 %
   for (const std::string object : {"train_a", "train_b"}) {
@@ -45,7 +48,7 @@ TEST(CalibratedSlipConvergenceTest, TrainingObjectsSlipTheSameAtHalfTheStepAndAt
     ASSERT_GT(reference.to_150, 0.0) << object;
     for (const auto& [what, world, tolerance] :
          {std::tuple{"0.5 ms step", half_step, 0.02}, std::tuple{"1000 iterations to 1e-16", converged_solver, 0.005},
-          std::tuple{"residual 1e-8", loose_solver, 0.02}}) {
+          std::tuple{"residual 1e-8", loose_solver, 0.02}, std::tuple{"cold start", cold_start, 0.005}}) {
       const testing::SlipTimes other = CalibratedSlipTimes(object, world);
       ASSERT_GT(other.to_150, 0.0) << object << ", " << what;
       EXPECT_NEAR(other.to_90 / reference.to_90, 1.0, tolerance)

@@ -27,9 +27,9 @@ namespace slip {
 namespace {
 
 // scenes/basics/basics_arm_hold.yaml, its whole 2 s (re-pin: see the top of this file)
-constexpr std::uint64_t kArmHoldHash = 0x5627eaaa664c0102ull;
+constexpr std::uint64_t kArmHoldHash = 0x81070a5b2a3ca558ull;
 // scenes/slip/slip_train_b.yaml with 3 s of free slip after the slope (re-pin: see the top of this file)
-constexpr std::uint64_t kSlipTrainBHash = 0xf59ed8f0022a0ecfull;
+constexpr std::uint64_t kSlipTrainBHash = 0xc5065d787542ef44ull;
 
 std::string Hex(std::uint64_t v) {
   std::ostringstream out;

@@ -32,7 +32,7 @@ class SceneLoaderTest : public ::testing::Test {
 
 TEST_F(SceneLoaderTest, ReadsUnitsAndResolvesPathsUpward) {
   const std::string file = Scene(
-      "format: slipsim-scene-1\nseed: 7\nduration_s: 0.5\nworld:\n  dt_ms: 0.5\n  solver_iterations: 50\n  solver_residual: 1.0e-9\n"
+      "format: slipsim-scene-1\nseed: 7\nduration_s: 0.5\nworld:\n  dt_ms: 0.5\n  solver_iterations: 50\n  solver_residual: 1.0e-9\n  solver_warm_start: 0.5\n"
       "  ground: false\nobjects:\n  - urdf: models/ball.urdf\n    in_grasp: false\n    xyz_m: [0, 0, 1]\n");
   const SceneConfig s = LoadScene(file);
   EXPECT_EQ(s.seed, 7u);
@@ -40,6 +40,7 @@ TEST_F(SceneLoaderTest, ReadsUnitsAndResolvesPathsUpward) {
   EXPECT_DOUBLE_EQ(s.world.dt, 0.0005);
   EXPECT_EQ(s.world.solver_iterations, 50);
   EXPECT_DOUBLE_EQ(s.world.residual_threshold, 1e-9);
+  EXPECT_DOUBLE_EQ(s.world.multibody_warm_start, 0.5);
   EXPECT_FALSE(s.ground);
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_EQ(s.objects[0].urdf, dir_.Path("models/ball.urdf"));

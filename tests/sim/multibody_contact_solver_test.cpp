@@ -74,18 +74,38 @@ TEST(MultibodyContactSolverTest, WithoutRollingFrictionTheBallRollsOnTheTableAsO
 namespace slip {
 namespace {
 
-// the ball resting on the multibody table for 100 steps: the solver's sweeps at a residual threshold
-int64_t RestingBallSweeps(double residual_threshold, int iterations) {
+struct RestingBall {
+  int64_t sweeps = 0;        // the solver's, all 100 steps
+  Eigen::Vector3d position;  // the ball's at the end [m]
+};
+
+// the ball dropped from 1 mm onto the multibody table, then resting, for 100 steps
+RestingBall RestOnTable(double residual_threshold, int iterations, double warm_start) {
   WorldConfig config;
   config.solver_iterations = iterations;
   config.residual_threshold = residual_threshold;
+  config.multibody_warm_start = warm_start;
   World world(config);
   AddTable(world);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(0.0, 0.0, kTopZ + kRadius);
-  world.AddModel(LoadUrdfString(testing::SphereUrdf(0.1, kRadius), "ball.urdf"), X);
+  X.translation() = Eigen::Vector3d(0.0, 0.0, kTopZ + kRadius + 1e-3);
+  const int ball = world.AddModel(LoadUrdfString(testing::SphereUrdf(0.1, kRadius), "ball.urdf"), X);
   for (int i = 0; i < 100; ++i) EXPECT_EQ(world.Step(), StepStatus::kOk);
-  return world.solver_sweeps();
+  return {world.solver_sweeps(), world.LinkPose(ball, 0).translation()};
+}
+
+int64_t RestingBallSweeps(double residual_threshold, int iterations) {
+  return RestOnTable(residual_threshold, iterations, 0.0).sweeps;
+}
+
+TEST(MultibodyContactSolverTest, AWarmStartRestsTheBallWhereTheColdStartDoesInAFractionOfTheSweeps) {
+  const RestingBall cold = RestOnTable(1e-16, 100, 0.0);
+  const RestingBall warm = RestOnTable(1e-16, 100, 1.0);
+  // every solver call sweeps once at least: count the sweeps beyond that
+  const int64_t calls = RestOnTable(1e-16, 1, 0.0).sweeps;
+  EXPECT_LT((warm.sweeps - calls) * 3, cold.sweeps - calls) << "warm " << warm.sweeps << ", cold " << cold.sweeps;
+  EXPECT_LT((warm.position - cold.position).norm(), 1e-8) << (warm.position - cold.position).transpose();
+  EXPECT_NEAR(warm.position.z(), kTopZ + kRadius, 2e-4);  // on the table, within the collision margin
 }
 
 TEST(MultibodyContactSolverTest, CountsItsSweepsWhichATighterResidualRaisesUpToTheCap) {

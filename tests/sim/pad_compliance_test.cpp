@@ -12,10 +12,10 @@ constexpr double kUnit = 0.000187;  // one position unit per finger [m]
 TEST(PadComplianceTest, CompressionAndForceAreInverse) {
   const PadComplianceConfig pad;
   const SurfaceComplianceConfig rigid, skin{0.0004, 10.0};
-  for (double f : {0.01, 0.5, 3.0, 8.0, 20.0, 235.0}) {
+  for (double f : {0.01, 0.5, 3.0, 7.999, 8.0, 8.001, 20.0, 235.0, 399.0}) {
     EXPECT_NEAR(PadForce(pad, PadCompression(pad, f)), f, 1e-9 * f);
-    EXPECT_NEAR(SeriesForce(pad, rigid, SeriesCompression(pad, rigid, f)), f, 1e-6);
-    EXPECT_NEAR(SeriesForce(pad, skin, SeriesCompression(pad, skin, f)), f, 1e-6);
+    EXPECT_NEAR(SeriesForce(pad, rigid, SeriesCompression(pad, rigid, f)), f, 1e-9 * f);
+    EXPECT_NEAR(SeriesForce(pad, skin, SeriesCompression(pad, skin, f)), f, 1e-8);
     EXPECT_GT(SeriesCompression(pad, skin, f), SeriesCompression(pad, rigid, f));
   }
   EXPECT_EQ(PadForce(pad, -1e-3), 0.0);

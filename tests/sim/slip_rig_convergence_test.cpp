@@ -1,6 +1,7 @@
 // The default slip model is converged in its step and in its solver: Training B's free pivot at three grip
-// forces gives the same times to 90 and 150 deg at half the step, and with the solver run to a far tighter
-// residual, as at the defaults (1 ms, 100 PGS iterations, residual 1e-12 N^2 s^2).
+// forces gives the same times to 90 and 150 deg at half the step, with the solver run to a far tighter
+// residual, and with its rows started from zero, as at the defaults (1 ms, 100 PGS iterations, residual
+// 1e-12 N^2 s^2, rows warm-started from the last step).
 
 #include <gtest/gtest.h>
 
@@ -41,23 +42,29 @@ void ExpectSameTimes(const testing::SlipTimes& reference, const testing::SlipTim
       << what << ": t150 " << other.to_150 << " s against " << reference.to_150 << " s";
 }
 
-TEST(SlipRigConvergenceTest, ForceModeFreePivotIsTheSameAtHalfTheStepAndAFullyConvergedSolver) {
+TEST(SlipRigConvergenceTest, ForceModeFreePivotIsTheSameAtHalfTheStepATighterResidualAndAColdStart) {
   const WorldConfig defaults;
   WorldConfig half_step = defaults;
   half_step.dt = 0.5e-3;
   WorldConfig converged_solver = defaults;
   converged_solver.solver_iterations = 1000;
   converged_solver.residual_threshold = 1e-16;
+  WorldConfig cold_start = defaults;  // every solver row from zero, Bullet's multibody default
+  cold_start.multibody_warm_start = 0.0;
   // measured: within 0.1 % on both (t90 0.473 / 0.523 / 0.575 s, t150 0.863 / 0.970 / 1.081 s)
   for (double force : {1.8, 2.0, 2.2}) {
     const testing::SlipTimes reference = FreePivotTimes(defaults, force);
     const testing::SlipTimes half = FreePivotTimes(half_step, force);
     const testing::SlipTimes tight = FreePivotTimes(converged_solver, force);
+    const testing::SlipTimes cold = FreePivotTimes(cold_start, force);
     ExpectSameTimes(reference, half, 0.01, fmt::format("{} N, 0.5 ms step", force));
     ExpectSameTimes(reference, tight, 0.005, fmt::format("{} N, 1000 iterations to 1e-16", force));
+    ExpectSameTimes(reference, cold, 0.005, fmt::format("{} N, cold start", force));
     RecordProperty(fmt::format("at_{:.1f}_N", force),
-                   fmt::format("t90 {:.4f} / {:.4f} / {:.4f} s, t150 {:.4f} / {:.4f} / {:.4f} s (1 ms, 0.5 ms, tight solver)",
-                               reference.to_90, half.to_90, tight.to_90, reference.to_150, half.to_150, tight.to_150));
+                   fmt::format("t90 {:.4f} / {:.4f} / {:.4f} / {:.4f} s, t150 {:.4f} / {:.4f} / {:.4f} / {:.4f} s "
+                               "(1 ms, 0.5 ms, tight solver, cold start)",
+                               reference.to_90, half.to_90, tight.to_90, cold.to_90, reference.to_150, half.to_150,
+                               tight.to_150, cold.to_150));
   }
 }
 
