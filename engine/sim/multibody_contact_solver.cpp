@@ -52,29 +52,30 @@ const MultiBodyContactSolver::PointImpulses* MultiBodyContactSolver::Matched(con
   return nullptr;
 }
 
+void MultiBodyContactSolver::ApplyToSide(const RowSide& side, btScalar impulse) {
+  if (side.multibody != nullptr) {
+    // the row's Jacobian carries the side's sign
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[side.jacobian_index];
+    side.multibody->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, side.velocity_index, side.multibody->getNumDofs() + 6);
+  } else if (side.solver_body >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
+    if (const btRigidBody* rb = body.m_originalBody)
+      body.internalApplyImpulse(side.sign * side.linear * body.internalGetInvMass() * rb->getLinearFactor(),
+                                side.sign * side.angular, side.sign * impulse);
+  }
+}
+
 void MultiBodyContactSolver::StartFrom(btMultiBodySolverConstraint& row, btScalar impulse) {
   row.m_appliedImpulse = impulse;
   if (impulse == 0) return;
-  if (btMultiBody* mb = row.m_multiBodyA) {
-    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    mb->applyDeltaVeeMultiDof2(dv, impulse);
-    applyDeltaVee(dv, impulse, row.m_deltaVelAindex, mb->getNumDofs() + 6);
-  } else if (row.m_solverBodyIdA >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    if (const btRigidBody* rb = body.m_originalBody)
-      body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass() * rb->getLinearFactor(),
-                                row.m_angularComponentA, impulse);
-  }
-  if (btMultiBody* mb = row.m_multiBodyB) {
-    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
-    mb->applyDeltaVeeMultiDof2(dv, impulse);
-    applyDeltaVee(dv, impulse, row.m_deltaVelBindex, mb->getNumDofs() + 6);
-  } else if (row.m_solverBodyIdB >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    if (const btRigidBody* rb = body.m_originalBody)
-      body.internalApplyImpulse(-row.m_contactNormal2 * body.internalGetInvMass() * rb->getLinearFactor(),
-                                -row.m_angularComponentB, -impulse);
-  }
+  // as Bullet applies its own warm start: A along the row, B against it
+  ApplyToSide({row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, row.m_solverBodyIdA, row.m_contactNormal1,
+               row.m_angularComponentA, 1},
+              impulse);
+  ApplyToSide({row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex, row.m_solverBodyIdB, row.m_contactNormal2,
+               row.m_angularComponentB, -1},
+              impulse);
 }
 
 btScalar MultiBodyContactSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,

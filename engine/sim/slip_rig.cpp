@@ -312,8 +312,16 @@ void SlipRig::DriveArm() {
   }
   servo_->Advance(dt);
   // kinematic arm: the gripper base follows the servo reference exactly
-  for (size_t k = 0; k < arm_movable_.size(); ++k) arm_q_all_[arm_movable_[k]] = servo_->reference_position()[k];
-  const Eigen::Isometry3d X_W_tool = arm_->LinkPoseInRoot(arm_tool_link_, arm_q_all_);
+  // forward kinematics only when a joint moved (a still arm keeps its tool pose, bit for bit)
+  bool moved = !tool_pose_known_;
+  for (size_t k = 0; k < arm_movable_.size(); ++k) {
+    const double q = servo_->reference_position()[k];
+    moved = moved || q != arm_q_all_[arm_movable_[k]];
+    arm_q_all_[arm_movable_[k]] = q;
+  }
+  if (moved) X_W_tool_ = arm_->LinkPoseInRoot(arm_tool_link_, arm_q_all_);
+  tool_pose_known_ = true;
+  const Eigen::Isometry3d& X_W_tool = X_W_tool_;
   const Eigen::Vector3d v = (X_W_tool.translation() - X_W_base_prev_.translation()) / dt;
   const Eigen::Vector3d w = AngularVelocity(X_W_base_prev_.linear(), X_W_tool.linear(), dt);
   world_->SetBaseMotion(gripper_body_, X_W_tool, v, w);

@@ -170,6 +170,8 @@ class SlipRig {
   // preallocated at construction so a step allocates nothing
   std::vector<int> arm_movable_;           // the arm's movable joints (RobotModel::MovableJoints)
   std::vector<double> arm_q_all_;          // every arm joint's value, for its forward kinematics [rad]
+  Eigen::Isometry3d X_W_tool_ = Eigen::Isometry3d::Identity();  // tool0 at arm_q_all_
+  bool tool_pose_known_ = false;
   std::vector<double> servo_target_;       // joint_targets_ as the servo takes them [rad]
   RobotDescription description_;
   double next_control_tick_ = 0.0;         // [s]

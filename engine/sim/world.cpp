@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "engine/core/config_error.h"
 #include "engine/sim/internal/bullet_bodies.h"
@@ -299,15 +300,16 @@ void World::SetSpinningFriction(int body, int link, double spinning) {
 namespace {
 
 // distance along a ray to a convex polyhedron grown by `margin` (slab clipping over its face
-// planes); +inf on a miss. The ray is in the polyhedron's frame.
+// planes); +inf on a miss. The ray is in the polyhedron's frame; `along[f]` is face f's normal dotted
+// with the ray's direction (shared by parallel rays).
 double RayConvexPolyhedron(const btConvexPolyhedron& poly, double margin, const btVector3& origin,
-                           const btVector3& direction, double length) {
+                           const double* along_of_face, double length) {
   double t_enter = 0.0, t_exit = length;
   for (int f = 0; f < poly.m_faces.size(); ++f) {
     const btScalar* plane = poly.m_faces[f].m_plane;
     const btVector3 n(plane[0], plane[1], plane[2]);
     const double dist = n.dot(origin) + plane[3] - margin;  // > 0: outside this face
-    const double along = n.dot(direction);
+    const double along = along_of_face[f];
     if (std::abs(along) < 1e-15) {
       if (dist > 0.0) return std::numeric_limits<double>::infinity();
       continue;
@@ -342,9 +344,16 @@ void World::RayDistances(int body, const Eigen::Vector3d* from, int count, const
       const auto* poly = static_cast<const btPolyhedralConvexShape*>(compound->getChildShape(c));
       const btTransform X_child_W = (object->getWorldTransform() * compound->getChildTransform(c)).inverse();
       const btVector3 d_local = X_child_W.getBasis() * dir;
+      const btConvexPolyhedron& polyhedron = *poly->getConvexPolyhedron();
+      thread_local std::vector<double> along;  // keeps its capacity: no allocation once grown
+      along.resize(static_cast<size_t>(polyhedron.m_faces.size()));
+      for (int f = 0; f < polyhedron.m_faces.size(); ++f) {
+        const btScalar* plane = polyhedron.m_faces[f].m_plane;
+        along[static_cast<size_t>(f)] = btVector3(plane[0], plane[1], plane[2]).dot(d_local);
+      }
       for (int i = 0; i < count; ++i) {
-        const double t = RayConvexPolyhedron(*poly->getConvexPolyhedron(), poly->getMargin(),
-                                             X_child_W * ToBt(from[i]), d_local, length);
+        const double t =
+            RayConvexPolyhedron(polyhedron, poly->getMargin(), X_child_W * ToBt(from[i]), along.data(), length);
         distances[i] = std::min(distances[i], t);
       }
     }

@@ -11,6 +11,7 @@
 
 #include "engine/sim/slip_rig.h"
 #include "tests/support/rig_free_slip.h"
+#include "tests/support/solver_variants.h"
 
 namespace slip {
 namespace {
@@ -32,39 +33,18 @@ testing::SlipTimes FreePivotTimes(const WorldConfig& world, double force) {
   return testing::TimeToAngles(rig, [&] { rig.Step(); }, 8.0);
 }
 
-void ExpectSameTimes(const testing::SlipTimes& reference, const testing::SlipTimes& other, double tolerance,
-                     const std::string& what) {
-  ASSERT_GT(reference.to_150, 0.0) << what;
-  ASSERT_GT(other.to_150, 0.0) << what;
-  EXPECT_NEAR(other.to_90 / reference.to_90, 1.0, tolerance)
-      << what << ": t90 " << other.to_90 << " s against " << reference.to_90 << " s";
-  EXPECT_NEAR(other.to_150 / reference.to_150, 1.0, tolerance)
-      << what << ": t150 " << other.to_150 << " s against " << reference.to_150 << " s";
-}
-
 TEST(SlipRigConvergenceTest, ForceModeFreePivotIsTheSameAtHalfTheStepATighterResidualAndAColdStart) {
-  const WorldConfig defaults;
-  WorldConfig half_step = defaults;
-  half_step.dt = 0.5e-3;
-  WorldConfig converged_solver = defaults;
-  converged_solver.solver_iterations = 1000;
-  converged_solver.residual_threshold = 1e-16;
-  WorldConfig cold_start = defaults;  // every solver row from zero, Bullet's multibody default
-  cold_start.multibody_warm_start = 0.0;
-  // measured: within 0.1 % on both (t90 0.473 / 0.523 / 0.575 s, t150 0.863 / 0.970 / 1.081 s)
+  // measured: all within 0.1 % (t90 0.473 / 0.523 / 0.575 s, t150 0.863 / 0.970 / 1.081 s)
   for (double force : {1.8, 2.0, 2.2}) {
-    const testing::SlipTimes reference = FreePivotTimes(defaults, force);
-    const testing::SlipTimes half = FreePivotTimes(half_step, force);
-    const testing::SlipTimes tight = FreePivotTimes(converged_solver, force);
-    const testing::SlipTimes cold = FreePivotTimes(cold_start, force);
-    ExpectSameTimes(reference, half, 0.01, fmt::format("{} N, 0.5 ms step", force));
-    ExpectSameTimes(reference, tight, 0.005, fmt::format("{} N, 1000 iterations to 1e-16", force));
-    ExpectSameTimes(reference, cold, 0.005, fmt::format("{} N, cold start", force));
-    RecordProperty(fmt::format("at_{:.1f}_N", force),
-                   fmt::format("t90 {:.4f} / {:.4f} / {:.4f} / {:.4f} s, t150 {:.4f} / {:.4f} / {:.4f} / {:.4f} s "
-                               "(1 ms, 0.5 ms, tight solver, cold start)",
-                               reference.to_90, half.to_90, tight.to_90, cold.to_90, reference.to_150, half.to_150,
-                               tight.to_150, cold.to_150));
+    const testing::SlipTimes reference = FreePivotTimes(WorldConfig{}, force);
+    for (const testing::SolverVariant& v : testing::ConvergenceVariants()) {
+      const testing::SlipTimes other = FreePivotTimes(v.world, force);
+      testing::ExpectSameSlipTimes(reference, other, v.approximate ? 0.01 : 0.005,
+                                   fmt::format("{} N, {}", force, v.name));
+      RecordProperty(fmt::format("{:.1f} N, {}", force, v.name),
+                     fmt::format("t90 {:.4f} s (default {:.4f}), t150 {:.4f} s (default {:.4f})", other.to_90,
+                                 reference.to_90, other.to_150, reference.to_150));
+    }
   }
 }
 

@@ -62,6 +62,15 @@ class MultiBodyContactSolver : public btMultiBodyConstraintSolver {
                                 const btContactSolverInfo& info, btIDebugDraw* debug_drawer) override;
 
  private:
+  // one body of a row: a multibody's degrees of freedom, or a rigid body through its solver body
+  struct RowSide {
+    btMultiBody* multibody;
+    int jacobian_index, velocity_index, solver_body;
+    const btVector3& linear;   // the rigid body's direction of the row
+    const btVector3& angular;  // its inverse inertia times the row's moment arm
+    btScalar sign;             // +1 for A, -1 for B (a rigid B takes the impulse against the row)
+  };
+  void ApplyToSide(const RowSide& side, btScalar impulse);
   void StartFrom(btMultiBodySolverConstraint& row, btScalar impulse);
 
   int64_t sweeps_ = 0;
