@@ -7,17 +7,17 @@ openings:
   provenance:
     source: slipsim gridsearch --object ID
     seed: 1
-    commit: 18f1ada-dirty
-    date: 2026-12-23T17:53:42Z
+    commit: 6929e2a-dirty
+    date: 2026-12-23T23:40:15Z
   objects:
     train_a: {open_units: 3, time_to_90_s: 1.75, time_to_180_s: null}
     train_b: {open_units: 5, time_to_90_s: 2.42, time_to_180_s: null}
     object_3: {open_units: 6, time_to_90_s: 1.63, time_to_180_s: 4.78}
-    object_4: {open_units: 9, time_to_90_s: 1.93, time_to_180_s: 5.15}
+    object_4: {open_units: 9, time_to_90_s: 1.92, time_to_180_s: 5.14}
     object_5: {open_units: 4, time_to_90_s: 2.6, time_to_180_s: null}
     object_6: {open_units: 9, time_to_90_s: 2.15, time_to_180_s: 6.6}
     object_7: {open_units: 3, time_to_90_s: 2.05, time_to_180_s: null}
-    object_8: {open_units: 7, time_to_90_s: 1.54, time_to_180_s: 4.39}
+    object_8: {open_units: 7, time_to_90_s: 1.55, time_to_180_s: 4.4}
 lookahead:
   # the dpm_stopper's l (close when the prediction v[l] reaches the target): the l with the smallest
   # mean |offset| over the training objects in the sweep l = 0..19
@@ -27,5 +27,5 @@ lookahead:
   provenance:
     source: slipsim evaluate --lookahead-sweep --objects train_a,train_b --trials 3 --target-deg 90
     seed: 1
-    commit: 18f1ada-dirty
-    date: 2026-12-23T17:53:42Z
+    commit: 6929e2a-dirty
+    date: 2026-12-23T23:40:15Z

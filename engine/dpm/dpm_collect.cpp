@@ -65,6 +65,35 @@ std::unique_ptr<DpmLabelSource> MakeSimLabelSource(const SimRobot& robot) { retu
 
 uint64_t DpmDemoSeed(uint64_t seed, int index) { return SplitMix(SplitMix(seed) ^ static_cast<uint64_t>(index)); }
 
+namespace {
+
+// cuts a recording that ended short of 180 deg back to `rest_seconds` after the object came to rest:
+// the last frame farther than `rest_angle` from the final angle (`angles`: the ending rule's) is where
+// the slip ended
+void DropRestBeyond(DpmRecording& r, const std::vector<double>& angles, const DpmRecordConfig& c) {
+  DpmDemonstration& d = r.demo;
+  const int n = static_cast<int>(angles.size());
+  if (c.rest_seconds < 0.0 || n == 0) return;
+  int moving = n - 1;
+  while (moving > 0 && std::abs(angles[static_cast<size_t>(moving)] - angles.back()) <= c.rest_angle) --moving;
+  int keep = n;
+  for (int i = moving; i < n; ++i)
+    if (d.time[static_cast<size_t>(i)] > d.time[static_cast<size_t>(moving)] + c.rest_seconds + 1e-9) {
+      keep = i;
+      break;
+    }
+  if (keep >= n) return;
+  const auto cut = static_cast<size_t>(keep);
+  d.static_frames.resize(cut);
+  d.dynamic_frames.resize(cut);
+  d.label_angle.resize(cut);
+  d.true_angle.resize(cut);
+  d.time.resize(cut);
+  r.rest_frames_dropped = n - keep;
+}
+
+}  // namespace
+
 DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, DpmLabelSource& labels,
                                  const DpmRecordConfig& c, DpmDemonstration info) {
   DpmRecording r;
@@ -89,6 +118,7 @@ DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, 
   // plus two UR cycles)
   double window_start_time = std::abs(c.slope) / robot.Describe().tool_rotation_rate + 0.02, window_start_angle = 0.0;
   bool window_open = false;
+  std::vector<double> angles;  // the ending rule's angle at each recorded frame
   for (;;) {
     const bool more = episode.Tick();
     if (episode.failed()) return fail(episode.failure());
@@ -115,16 +145,21 @@ DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, 
         r.demo.label_angle.push_back(label);
         r.demo.true_angle.push_back(truth);
         r.demo.time.push_back(t);
+        angles.push_back(angle);
         // the first recorded frame past 180 deg ends the demonstration (it shows the whole turn)
         if (angle >= M_PI) {
           r.demo.time_to_180 = t;
           return r;
         }
       }
-      if (t + 1e-9 >= c.max_seconds) return r;
+      if (t + 1e-9 >= c.max_seconds) {
+        DropRestBeyond(r, angles, c);
+        return r;
+      }
       if (c.stall_seconds > 0.0 && t >= window_start_time) {
         if (window_open && angle - window_start_angle < c.stall_angle) {
           r.stalled = true;
+          DropRestBeyond(r, angles, c);
           return r;
         }
         window_open = true;
@@ -135,7 +170,17 @@ DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, 
     if (!more) break;
   }
   if (!sloped) return fail("the episode ended before the slope");
+  DropRestBeyond(r, angles, c);
   return r;
+}
+
+DpmRecordConfig RecordConfigOf(const DpmCollectConfig& c) {
+  DpmRecordConfig record;
+  record.slope = c.slope;
+  record.max_seconds = c.max_seconds;
+  record.stall_seconds = c.stall_seconds;
+  record.rest_seconds = c.rest_seconds;
+  return record;
 }
 
 DpmDemoSetup SimFreeSlipDemo(const DpmCollectConfig& c, const SimRobotConfig& drawn, int open_units,
@@ -188,10 +233,7 @@ DpmDemoFactory SimDemoFactory(const DpmCollectConfig& c, const std::map<std::str
 DpmCollectResult CollectDemonstrations(const DpmCollectConfig& c, const DpmDemoFactory& factory,
                                        const DpmCollectProgress& progress) {
   if (c.demos < 1) throw ConfigError("collect: --demos must be at least 1");
-  DpmRecordConfig record;
-  record.slope = c.slope;
-  record.max_seconds = c.max_seconds;
-  record.stall_seconds = c.stall_seconds;
+  const DpmRecordConfig record = RecordConfigOf(c);
   // each demo its own set-up, stored by index
   std::vector<std::optional<DpmDemonstration>> demos(c.demos);
   std::atomic<int> done{0};

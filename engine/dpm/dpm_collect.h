@@ -43,6 +43,8 @@ struct DpmCollectConfig {
   double baseline_spread = 15.0;            // per-taxel baseline sigma [counts]
   double max_seconds = 8.0;                 // give up on a demo that has not passed 180 deg by then [s]
   double stall_seconds = 1.0;               // or that turned under 0.5 deg in this long: it sticks [s]
+  double rest_seconds = 0.3;                // a demo that ends short of 180 deg keeps this much at rest
+                                            // (DpmRecordConfig::rest_seconds; < 0: all of it) [s]
   int baseline_frames = 10;                 // open-gripper frames averaged into the baseline
   double slope = 10.0 * M_PI / 180.0;       // the procedure's initial slope [rad]: labels start there
 };
@@ -80,6 +82,11 @@ struct DpmRecordConfig {
   double stall_seconds = 1.0;               // > 0: end once the angle grew less than stall_angle in this
                                             // long, from the slope's end (it sticks) [s]
   double stall_angle = 0.5 * M_PI / 180.0;  // [rad]
+  // A demonstration that ends short of 180 deg (stalled or out of time) keeps this much of the object at
+  // rest, and no more: the paper's demonstrations end with the slip, at 180 deg, so a still grasp is no
+  // training sample there. At rest: within rest_angle of where it stopped. < 0: keep everything [s]
+  double rest_seconds = 0.3;
+  double rest_angle = 1.0 * M_PI / 180.0;   // [rad]
 };
 
 struct DpmRecording {
@@ -87,15 +94,20 @@ struct DpmRecording {
   bool failed = false;                      // the robot failed or the grasp procedure aborted
   std::string failure;
   bool stalled = false;
+  int rest_frames_dropped = 0;              // frames of the object at rest cut from the end (rest_seconds)
 };
 
 /// Records one demonstration: runs `controller` on `robot` through the control loop (connecting
 /// it); from the tick the controller reports the slope commanded (its telemetry phase) on, every
 /// fresh frame with its label, angles relative to the slip pose (the slope's value at the command
 /// minus the slope: a sticking object reads the slope, as the paper's accelerometer did), until the
-/// angle passes 180 deg (the true one where known, else the label), it stalls or max_seconds pass.
+/// angle passes 180 deg (the true one where known, else the label), it stalls or max_seconds pass; a
+/// recording that ends short of 180 deg keeps config.rest_seconds of the object at rest.
 DpmRecording RecordDemonstration(RobotInterface& robot, Controller& controller, DpmLabelSource& labels,
                                  const DpmRecordConfig& config, DpmDemonstration info = {});
+
+/// How collect's recordings end: its slope, max_seconds, stall_seconds and rest_seconds.
+DpmRecordConfig RecordConfigOf(const DpmCollectConfig& config);
 
 /// What collect reports as it goes: phase "gridsearch" or "demos", done and total in that phase.
 using DpmCollectProgress = std::function<void(const std::string& phase, int done, int total)>;

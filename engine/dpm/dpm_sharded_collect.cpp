@@ -38,6 +38,7 @@ nlohmann::json CollectFingerprint(const DpmCollectConfig& c, const nlohmann::jso
           {"baseline_spread_counts", c.baseline_spread},
           {"max_seconds", c.max_seconds},
           {"stall_seconds", c.stall_seconds},
+          {"rest_seconds", c.rest_seconds},
           {"baseline_frames", c.baseline_frames},
           {"slope_rad", c.slope},
           {"block_size", block_size},
@@ -47,10 +48,7 @@ nlohmann::json CollectFingerprint(const DpmCollectConfig& c, const nlohmann::jso
 
 // one demonstration, or nothing when it failed physically
 std::optional<DpmDemonstration> RecordOne(const DpmCollectConfig& c, const DpmDemoFactory& factory, int i) {
-  DpmRecordConfig record;
-  record.slope = c.slope;
-  record.max_seconds = c.max_seconds;
-  record.stall_seconds = c.stall_seconds;
+  const DpmRecordConfig record = RecordConfigOf(c);
   DpmDemoSetup setup = factory(i);
   DpmRecording r = RecordDemonstration(*setup.robot, *setup.controller, *setup.labels, record, std::move(setup.info));
   setup.robot->Disconnect();

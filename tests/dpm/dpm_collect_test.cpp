@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 
@@ -133,6 +134,54 @@ TEST(DpmCollect, RecordsADemonstrationFromAScriptedRobotAndALabelStream) {
   EXPECT_TRUE(std::isnan(d.true_angle.back()));
   EXPECT_EQ(d.static_frames.back()[0], 1100);
   EXPECT_EQ(d.baseline[0], 1000);
+}
+
+// a label stream that turns to 2.5 rad (143 deg) and stays: the object comes to rest short of 180 deg
+class RestingLabels final : public DpmLabelSource {
+ public:
+  DpmLabel Read(const Observation& obs) override {
+    const double slip = std::clamp(obs.time - 1.5, 0.0, 1.0);
+    return {0.3 + 2.2 * slip};
+  }
+};
+
+TEST(DpmCollect, ADemonstrationThatComesToRestKeepsOnlyRestSecondsOfTheRest) {
+  FreeSlipConfig procedure;
+  procedure.grasp.open_units = 9;
+  auto record = [&](double rest_seconds) {
+    testing_support::ScriptedRobot robot(GraspScript(800));
+    FreeSlipController controller(procedure);
+    RestingLabels labels;
+    DpmRecordConfig config;
+    config.rest_seconds = rest_seconds;
+    return RecordDemonstration(robot, controller, labels, config);
+  };
+  const DpmRecording all = record(-1.0);
+  const DpmRecording trimmed = record(0.3);
+  ASSERT_FALSE(all.failed) << all.failure;
+  ASSERT_FALSE(trimmed.failed) << trimmed.failure;
+  EXPECT_TRUE(all.stalled);
+  EXPECT_EQ(all.rest_frames_dropped, 0);
+  // the label stops moving 2.5 s into the script: 0.3 s of rest are kept, the rest of the stall window goes
+  const DpmDemonstration& d = trimmed.demo;
+  ASSERT_GT(trimmed.rest_frames_dropped, 50);
+  EXPECT_EQ(d.frames() + trimmed.rest_frames_dropped, all.demo.frames());
+  EXPECT_EQ(d.label_angle.size(), d.time.size());
+  EXPECT_EQ(d.static_frames.size(), d.time.size());
+  // the label reaches 1 deg of its rest 2.49 s into the script: the last frame farther is where the slip ended
+  double stopped = 0.0;
+  for (int i = 0; i < all.demo.frames(); ++i)
+    if (std::abs(all.demo.label_angle[i] - all.demo.label_angle.back()) > M_PI / 180.0) stopped = all.demo.time[i];
+  EXPECT_NEAR(d.time.back(), stopped + 0.3, 0.01 + 1e-9);
+  EXPECT_GT(d.time.back(), stopped + 0.29);
+  EXPECT_NEAR(d.label_angle.back(), all.demo.label_angle.back(), 1e-12);
+  // a demonstration that passes 180 deg keeps every frame
+  testing_support::ScriptedRobot robot(GraspScript(600));
+  FreeSlipController controller(procedure);
+  ScriptedLabels passing;
+  const DpmRecording turned = RecordDemonstration(robot, controller, passing, DpmRecordConfig{});
+  EXPECT_EQ(turned.rest_frames_dropped, 0);
+  EXPECT_GE(turned.demo.label_angle.back(), M_PI);
 }
 
 TEST(DpmCollect, ARobotFailureOrAnAbortedProcedureIsAFailedRecording) {

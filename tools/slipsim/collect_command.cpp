@@ -45,6 +45,7 @@ struct CollectOptions {
   double friction_pct = defaults.friction_range * 100.0;
   double spread = defaults.baseline_spread;
   double max_seconds = defaults.max_seconds;
+  double rest_seconds = defaults.rest_seconds;
   scale::ShardedRunOptions run;  // processes, blocks, resume
   std::string randomize;     // a domain-randomization spec: generated objects, drawn settings
   std::string pool_dir;      // where its objects go ("" = OUT.objects)
@@ -108,6 +109,7 @@ void RunCollect(const CollectOptions& o) {
   c.friction_range = o.friction_pct / 100.0;
   c.baseline_spread = o.spread;
   c.max_seconds = o.max_seconds;
+  c.rest_seconds = o.rest_seconds;
   for (const std::string& spec : SplitList(o.open)) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos) throw ConfigError("--open " + spec + ": expected OBJECT=UNITS");
@@ -210,6 +212,10 @@ void AddCollectCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 200.0));
   cmd->add_option("--max-seconds", o->max_seconds, "End a demonstration this long after the slope at the latest [s]")
       ->check(CLI::Range(0.5, 60.0))
+      ->capture_default_str();
+  cmd->add_option("--rest-seconds", o->rest_seconds,
+                  "A demonstration that ends short of 180 deg keeps this much of the object at rest (-1: all) [s]")
+      ->check(CLI::Range(-1.0, 60.0))
       ->capture_default_str();
   cmd->add_option("--randomize", o->randomize,
                   "Domain randomization: a spec (YAML, README \"Domain randomization\"); the demos draw generated "
