@@ -7,8 +7,8 @@ openings:
   provenance:
     source: slipsim gridsearch --object ID
     seed: 1
-    commit: 6929e2a-dirty
-    date: 2026-12-23T23:40:15Z
+    commit: efb5f00
+    date: 2026-12-24T00:08:14Z
   objects:
     train_a: {open_units: 3, time_to_90_s: 1.75, time_to_180_s: null}
     train_b: {open_units: 5, time_to_90_s: 2.42, time_to_180_s: null}
@@ -27,5 +27,5 @@ lookahead:
   provenance:
     source: slipsim evaluate --lookahead-sweep --objects train_a,train_b --trials 3 --target-deg 90
     seed: 1
-    commit: 6929e2a-dirty
-    date: 2026-12-23T23:40:15Z
+    commit: efb5f00
+    date: 2026-12-24T00:08:14Z
