@@ -33,8 +33,9 @@
 namespace slip {
 
 struct SlipRigConfig {
-  WorldConfig world;                       // 1 ms step, 100 PGS iterations (50 run 1.5x faster but
-                                           // move the grid-searched openings by a unit)
+  WorldConfig world;                       // 1 ms step, at most 100 PGS iterations (warm-started, the
+                                           // pinch converges in one or two; from zero, a cap of 50 binds
+                                           // and moves the grid-searched openings by a unit)
   std::string arm_urdf;                    // default: assets/robots/ur5/ur5.urdf
   std::string gripper_urdf;                // default: assets/robots/robotiq_2f85_tactile/...
   std::string object_urdf;                 // required

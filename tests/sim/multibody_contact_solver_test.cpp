@@ -1,7 +1,8 @@
 // The world's contact solver on multibody contacts: a real rolling friction still holds a ball on
 // a slope (its rows stay), and without one the ball rolls on a multibody table as it does on the
 // static ground, whose rigid-rigid contact keeps Bullet's own rows (the placeholder rolling
-// friction adds no resistance on either).
+// friction adds no resistance on either). Its warm start rests a ball where the cold start does in a
+// fraction of the sweeps, and its sweep count follows the residual and the cap.
 
 #include <gtest/gtest.h>
 
