@@ -2,10 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <sstream>
 
 #include "engine/config/yaml_document.h"
+#include "engine/sim/world_config.h"
 #include "engine/config/yaml_reader.h"
 #include "slip_build_info.h"
 
@@ -42,6 +45,16 @@ CalibrationProvenance ReadProvenance(const YamlReader& r, const YAML::Node& sect
 }
 
 }  // namespace
+
+double CalibratedStep() { return WorldConfig{}.dt; }
+
+std::optional<std::string> CalibratedStepMismatch(double dt) {
+  if (std::abs(dt - CalibratedStep()) <= 1e-12) return std::nullopt;
+  std::ostringstream message;
+  message << "the calibrated openings were grid-searched at a " << CalibratedStep() * 1e3
+          << " ms step and this scene steps at " << dt * 1e3 << " ms, where the firmest grip that slips can differ by a unit";
+  return message.str();
+}
 
 std::optional<int> Calibration::OpeningUnits(const std::string& object_id) const {
   const auto it = openings.find(object_id);

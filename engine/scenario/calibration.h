@@ -53,4 +53,17 @@ std::string CalibrationFile();
 /// no opening or lookahead never read it.
 const Calibration& ActiveCalibration();
 
+/// The physics step the calibrated openings hold for [s]: `slipsim gridsearch` runs at the default
+/// WorldConfig step. The grid search finds the firmest grip that slips, which sits where a grip either
+/// creeps on or comes to rest after the slope, and at another step that edge can move by a unit
+/// (engine/README.md, "Convergence in the step and the solver").
+double CalibratedStep();
+
+/// Why a scene stepping at `dt` [s] cannot take a calibrated opening (a step other than
+/// CalibratedStep(): it must give its opening itself), or nullopt when it can.
+std::optional<std::string> CalibratedStepMismatch(double dt);
+
+/// What such a scene should do instead.
+constexpr const char* kCalibratedStepHint = "give open_units (or grip_force_n) for this step";
+
 }  // namespace slip

@@ -351,9 +351,12 @@ SceneConfig LoadScene(const std::string& file, const std::vector<std::string>& o
     slip.object_urdf = ResolveSceneObject(r, r.Required(n, "slip", "object"), file, &bundled);
     if (n["open_units"]) slip.opening_units = r.Integer(n["open_units"], "open_units", 0, 255);
     if (n["grip_force_n"]) slip.grip_force = r.Number(n["grip_force_n"], "grip_force_n", Range{0.0, 235.0});
-    // neither: a bundled object opens by its calibrated (grid-searched) opening
-    if (!slip.opening_units && !slip.grip_force && bundled)
+    // neither: a bundled object opens by its calibrated (grid-searched) opening, at the calibration's step
+    if (!slip.opening_units && !slip.grip_force && bundled) {
       slip.opening_units = ActiveCalibration().OpeningUnits(std::filesystem::path(slip.object_urdf).stem().string());
+      if (const auto mismatch = CalibratedStepMismatch(s.world.dt); mismatch && slip.opening_units)
+        r.Fail(n, "slip", *mismatch, kCalibratedStepHint);
+    }
     if (slip.opening_units.has_value() == slip.grip_force.has_value())
       r.Fail(n, "slip", "give exactly one of open_units and grip_force_n", "the grasp is either opened or held");
     slip.slope = r.Number(n, "slope_deg", slip.slope / kDegToRad, 0.0, 90.0) * kDegToRad;

@@ -68,6 +68,25 @@ TEST_F(ExperimentSceneTest, BundledObjectsGetTheirGridSearchedOpening) {
   EXPECT_EQ(ExperimentConfigFromScene(LoadScene(file)).params.values().at("open_units"), "4");
   EXPECT_EQ(BundledOpeningUnits("object_6"), ActiveCalibration().OpeningUnits("object_6"));
   EXPECT_FALSE(BundledOpeningUnits("mine"));
+  // the calibrated opening holds for the calibration's step: another step must give its own
+  const std::string bundled = std::string(SLIP_SOURCE_DIR) + "/scenes/stop/stop_object_4.yaml";
+  try {
+    ExperimentConfigFromScene(LoadScene(bundled, {"world.dt_ms=0.5"}));
+    ADD_FAILURE() << "a 0.5 ms step took the 1 ms opening";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              bundled + ": the calibrated openings were grid-searched at a 1 ms step and this scene steps at 0.5 ms, "
+                        "where the firmest grip that slips can differ by a unit: give open_units (or grip_force_n) "
+                        "for this step");
+  }
+  EXPECT_EQ(ExperimentConfigFromScene(LoadScene(bundled, {"world.dt_ms=0.5", "experiment.grasp.open_units=9"}))
+                .params.values()
+                .at("open_units"),
+            "9");
+  EXPECT_EQ(ExperimentConfigFromScene(LoadScene(bundled, {"world.dt_ms=0.5", "controller.params.open_units=8"}))
+                .params.values()
+                .at("open_units"),
+            "8");
 }
 
 TEST_F(ExperimentSceneTest, ReadsLatencyEventsMetricsAndOverrides) {
