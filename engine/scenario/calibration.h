@@ -63,7 +63,4 @@ double CalibratedStep();
 /// CalibratedStep(): it must give its opening itself), or nullopt when it can.
 std::optional<std::string> CalibratedStepMismatch(double dt);
 
-/// What such a scene should do instead.
-constexpr const char* kCalibratedStepHint = "give open_units (or grip_force_n) for this step";
-
 }  // namespace slip

@@ -6,6 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <string>
 
 #include "engine/scenario/calibration.h"
@@ -28,12 +29,14 @@ void BM_SlipRigStep(benchmark::State& state) {
   SlipRig rig(config);
   ToolRotationDrive drive(rig);
   testing::StartFreeSlip(rig, drive, opening);
+  // the counters count the timed steps only
+  const World& world = rig.world();
+  const int64_t steps0 = world.step_count(), skipped0 = world.skipped_pair_checks(), sweeps0 = world.solver_sweeps();
   for (auto _ : state) benchmark::DoNotOptimize(drive.Step());
+  const double steps = static_cast<double>(world.step_count() - steps0);
   state.counters["angle_deg"] = rig.truth().angle * 180.0 / M_PI;
-  state.counters["skipped_pairs_per_step"] =
-      static_cast<double>(rig.world().skipped_pair_checks()) / static_cast<double>(rig.world().step_count());
-  state.counters["pgs_sweeps_per_step"] =
-      static_cast<double>(rig.world().solver_sweeps()) / static_cast<double>(rig.world().step_count());
+  state.counters["skipped_pairs_per_step"] = static_cast<double>(world.skipped_pair_checks() - skipped0) / steps;
+  state.counters["pgs_sweeps_per_step"] = static_cast<double>(world.solver_sweeps() - sweeps0) / steps;
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
 }

@@ -76,8 +76,8 @@ TEST_F(ExperimentSceneTest, BundledObjectsGetTheirGridSearchedOpening) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
               bundled + ": the calibrated openings were grid-searched at a 1 ms step and this scene steps at 0.5 ms, "
-                        "where the firmest grip that slips can differ by a unit: give open_units (or grip_force_n) "
-                        "for this step");
+                        "where the firmest grip that slips can differ by a unit: give experiment.grasp.open_units "
+                        "for this step (e.g. --set experiment.grasp.open_units=N)");
   }
   EXPECT_EQ(ExperimentConfigFromScene(LoadScene(bundled, {"world.dt_ms=0.5", "experiment.grasp.open_units=9"}))
                 .params.values()

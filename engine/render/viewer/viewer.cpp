@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "controllers/builtin_controllers.h"
@@ -17,6 +18,7 @@
 #include "engine/core/config_error.h"
 #include "engine/render/glfw_window.h"
 #include "engine/render/viewer/viewer_state.h"
+#include "engine/scenario/calibration.h"
 #include "engine/scenario/experiment_scene.h"
 #include "slip_build_info.h"
 
@@ -52,10 +54,14 @@ void OpenScene(ViewerState& s, const std::string& file) {
   const SceneConfig plain = LoadScene(file);
   std::vector<std::string> overrides;
   const std::string object = s.object_index >= 0 ? s.objects[s.object_index] : "";
+  // the object's calibrated opening, at the step it holds for (at another, loading the scene says why not)
+  const auto calibrated = [&]() -> std::optional<int> {
+    return CalibratedStepMismatch(plain.world.dt) ? std::nullopt : BundledOpeningUnits(object);
+  };
   if (plain.experiment) {
     if (!object.empty()) {
       overrides.push_back("experiment.object=" + object);
-      if (const auto n = BundledOpeningUnits(object)) overrides.push_back("experiment.grasp.open_units=" + std::to_string(*n));
+      if (const auto n = calibrated()) overrides.push_back("experiment.grasp.open_units=" + std::to_string(*n));
     }
     overrides.push_back("experiment.target_deg=" + std::to_string(s.target_deg));
     if (!s.options.model.empty() && plain.controller && NeedsModel(plain.controller->name))
@@ -65,7 +71,7 @@ void OpenScene(ViewerState& s, const std::string& file) {
       overrides.push_back("controller.params.belief_passes=" + std::to_string(s.options.belief_passes));
   } else if (plain.slip && !object.empty()) {
     overrides.push_back("slip.object=" + object);
-    if (const auto n = BundledOpeningUnits(object)) overrides.push_back("slip.open_units=" + std::to_string(*n));
+    if (const auto n = calibrated()) overrides.push_back("slip.open_units=" + std::to_string(*n));
   }
   const SceneConfig scene = LoadScene(file, overrides);
   std::unique_ptr<ScenePlayer> player;
