@@ -4,6 +4,7 @@ add_library(slip_core
   control_loop.cpp
   controller_params.cpp
   controller_registry.cpp
+  convex_polyhedron.cpp
   fault_injecting_robot.cpp
   grasp_frame.cpp
   mesh_mass_properties.cpp

@@ -19,6 +19,7 @@ add_library(slip_sim
   robotiq_gripper_model.cpp
   sim_robot.cpp
   slip_rig.cpp
+  sphere_polyhedron_contact.cpp
   tool_rotation_drive.cpp
   urdf_loader.cpp
   world.cpp

@@ -7,6 +7,7 @@
 
 #include "engine/core/config_error.h"
 #include "engine/sim/internal/bullet_bodies.h"
+#include "engine/sim/internal/sphere_polyhedron_contact.h"
 #include "engine/sim/internal/multibody_contact_solver.h"
 
 namespace slip::internal {
@@ -94,6 +95,11 @@ btCompoundShape* BuildGroupShape(BulletBody& body, const BodyGroup& group, doubl
     const LinkModel& link = body.model->links[group.links[k]];
     for (const Shape& s : link.collisions) {
       auto child = MakeShape(s.geometry, margin, link.name);
+      // the exact sphere contact reads a box's or a hull's core in this form
+      if (std::unique_ptr<ConvexPolyhedron> core = CorePolyhedronOf(*child)) {
+        child->setUserPointer(core.get());
+        body.polyhedra.push_back(std::move(core));
+      }
       compound->addChildShape(ToBt(X_CR * group.X_RL[k] * s.X_LS), child.get());
       body.shapes.push_back(std::move(child));
     }

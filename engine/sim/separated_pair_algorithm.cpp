@@ -1,4 +1,5 @@
 #include "engine/sim/internal/separated_pair_algorithm.h"
+#include "engine/sim/internal/sphere_polyhedron_contact.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
@@ -51,13 +52,23 @@ struct DistanceResult final : public btDiscreteCollisionDetectorInterface::Resul
 SeparatedPairAlgorithm::SeparatedPairAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                                const btCollisionObjectWrapper* body0,
                                                const btCollisionObjectWrapper* body1,
-                                               btConvexPenetrationDepthSolver* pd_solver, long* skipped)
+                                               btConvexPenetrationDepthSolver* pd_solver, const PairOptions& options,
+                                               long* skipped)
     : btCollisionAlgorithm(ci),
       // Bullet's own convex-convex set-up: no perturbation iterations, threshold 3
       bullet_(ci.m_manifold, ci, body0, body1, pd_solver, 0, 3),
       radius0_(BoundingRadius(*body0->getCollisionShape())),
       radius1_(BoundingRadius(*body1->getCollisionShape())),
+      skip_(options.skip_separated),
+      exact_sphere_(options.exact_sphere_polyhedron &&
+                    IsSpherePolyhedronPair(*body0->getCollisionShape(), *body1->getCollisionShape())),
+      shared_manifold_(ci.m_manifold),
+      pd_solver_(pd_solver),
       skipped_(skipped) {}
+
+SeparatedPairAlgorithm::~SeparatedPairAlgorithm() {
+  if (own_manifold_ && manifold_) m_dispatcher->releaseManifold(manifold_);
+}
 
 bool SeparatedPairAlgorithm::CanSkip(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                                      double threshold) const {
@@ -73,7 +84,6 @@ void SeparatedPairAlgorithm::MeasureSeparation(const btCollisionObjectWrapper* b
   const auto* shape1 = static_cast<const btConvexShape*>(body1->getCollisionShape());
   btVoronoiSimplexSolver simplex;
   btGjkPairDetector gjk(shape0, shape1, &simplex, nullptr);  // no penetration solver: overlaps report nothing
-  gjk.setCachedSeparatingAxis(axis_);
   btDiscreteCollisionDetectorInterface::ClosestPointInput input;
   input.m_transformA = body0->getWorldTransform();
   input.m_transformB = body1->getWorldTransform();
@@ -81,8 +91,6 @@ void SeparatedPairAlgorithm::MeasureSeparation(const btCollisionObjectWrapper* b
   DistanceResult result;
   gjk.getClosestPoints(input, result, nullptr);
   if (!result.found || !std::isfinite(result.distance)) return;
-  const btVector3& axis = gjk.getCachedSeparatingAxis();
-  axis_ = axis.length2() > 1e-24 ? axis : btVector3(0, 1, 0);
   const double core = result.distance + shape0->getMargin() + shape1->getMargin();
   separation_ = result.distance - (kRelativeSafety * core + kAbsoluteSafety);
   pose0_ = input.m_transformA;
@@ -95,7 +103,7 @@ void SeparatedPairAlgorithm::processCollision(const btCollisionObjectWrapper* bo
                                               btManifoldResult* result) {
   // only a pair whose manifold exists and is empty may be skipped: Bullet's own call on it would add
   // points only at a distance below the threshold, and refreshing an empty manifold does nothing
-  if (manifold_ && manifold_->getNumContacts() == 0) {
+  if (skip_ && manifold_ && manifold_->getNumContacts() == 0) {
     const double threshold = manifold_->getContactBreakingThreshold() + result->m_closestPointDistanceThreshold;
     bool skip = apart_ && CanSkip(body0, body1, threshold);
     if (!skip) {
@@ -108,9 +116,37 @@ void SeparatedPairAlgorithm::processCollision(const btCollisionObjectWrapper* bo
       return;
     }
   }
-  bullet_.processCollision(body0, body1, info, result);
+  if (exact_sphere_) SphereContact(body0, body1, info, result);
+  else bullet_.processCollision(body0, body1, info, result);
   manifold_ = result->getPersistentManifold();
   apart_ = false;
+}
+
+void SeparatedPairAlgorithm::SphereContact(const btCollisionObjectWrapper* body0,
+                                           const btCollisionObjectWrapper* body1, const btDispatcherInfo& info,
+                                           btManifoldResult* result) {
+  // the pair's manifold as Bullet's convex-convex algorithm keeps it: the one given, else its own
+  if (!manifold_) {
+    own_manifold_ = shared_manifold_ == nullptr;
+    manifold_ = own_manifold_ ? m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject())
+                              : shared_manifold_;
+  }
+  result->setPersistentManifold(manifold_);
+  const double threshold = manifold_->getContactBreakingThreshold() + result->m_closestPointDistanceThreshold;
+  if (!SpherePolyhedronContact(body0, body1, threshold, *result)) {
+    // the sphere's centre inside the hull's core: GJK and its penetration solver, as Bullet runs them
+    const auto* shape0 = static_cast<const btConvexShape*>(body0->getCollisionShape());
+    const auto* shape1 = static_cast<const btConvexShape*>(body1->getCollisionShape());
+    btVoronoiSimplexSolver simplex;
+    btGjkPairDetector gjk(shape0, shape1, &simplex, pd_solver_);
+    btDiscreteCollisionDetectorInterface::ClosestPointInput input;
+    input.m_transformA = body0->getWorldTransform();
+    input.m_transformB = body1->getWorldTransform();
+    const double reach = shape0->getMargin() + shape1->getMargin() + threshold;
+    input.m_maximumDistanceSquared = reach * reach;
+    gjk.getClosestPoints(input, *result, info.m_debugDraw);
+  }
+  if (own_manifold_) result->refreshContactPoints();
 }
 
 btScalar SeparatedPairAlgorithm::calculateTimeOfImpact(btCollisionObject* body0, btCollisionObject* body1,
@@ -119,14 +155,15 @@ btScalar SeparatedPairAlgorithm::calculateTimeOfImpact(btCollisionObject* body0,
 }
 
 void SeparatedPairAlgorithm::getAllContactManifolds(btManifoldArray& manifolds) {
-  bullet_.getAllContactManifolds(manifolds);
+  if (!exact_sphere_) bullet_.getAllContactManifolds(manifolds);
+  else if (own_manifold_ && manifold_) manifolds.push_back(manifold_);
 }
 
 btCollisionAlgorithm* SeparatedPairAlgorithm::CreateFunc::CreateCollisionAlgorithm(
     btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
     const btCollisionObjectWrapper* body1) {
   void* memory = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(SeparatedPairAlgorithm));
-  return new (memory) SeparatedPairAlgorithm(ci, body0, body1, pd_solver, skipped);
+  return new (memory) SeparatedPairAlgorithm(ci, body0, body1, pd_solver, options, skipped);
 }
 
 namespace {
@@ -140,8 +177,10 @@ btDefaultCollisionConstructionInfo SlipConstructionInfo() {
 
 }  // namespace
 
-SlipCollisionConfiguration::SlipCollisionConfiguration(bool skip_separated_pairs)
-    : btDefaultCollisionConfiguration(SlipConstructionInfo()), skip_(skip_separated_pairs), separated_(m_pdSolver, &skipped_calls_) {}
+SlipCollisionConfiguration::SlipCollisionConfiguration(const PairOptions& options)
+    : btDefaultCollisionConfiguration(SlipConstructionInfo()),
+      ours_(options.skip_separated || options.exact_sphere_polyhedron),
+      separated_(m_pdSolver, options, &skipped_calls_) {}
 
 SlipCollisionConfiguration::~SlipCollisionConfiguration() = default;
 
@@ -149,7 +188,7 @@ btCollisionAlgorithmCreateFunc* SlipCollisionConfiguration::getCollisionAlgorith
                                                                                           int proxy_type1) {
   btCollisionAlgorithmCreateFunc* bullet =
       btDefaultCollisionConfiguration::getCollisionAlgorithmCreateFunc(proxy_type0, proxy_type1);
-  return skip_ && bullet == m_convexConvexCreateFunc ? &separated_ : bullet;
+  return ours_ && bullet == m_convexConvexCreateFunc ? &separated_ : bullet;
 }
 
 }  // namespace slip::internal

@@ -36,7 +36,7 @@ void ValidateWorldConfig(const WorldConfig& c, const char* source) {
 }
 
 struct World::Impl {
-  explicit Impl(const WorldConfig& c) : config(c), collision_config(c.skip_separated_pairs) {}
+  explicit Impl(const WorldConfig& c) : config(c), collision_config({c.skip_separated_pairs, c.exact_sphere_contacts}) {}
   WorldConfig config;
   internal::SlipCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};

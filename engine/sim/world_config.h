@@ -27,6 +27,9 @@ struct WorldConfig {
   // skip the narrowphase of convex pairs while a distance bound proves them apart (the same contacts,
   // bit for bit; false: Bullet's default narrowphase on every overlapping pair)
   bool skip_separated_pairs = true;
+  // a sphere (the pads' domes) against a polyhedral hull: the exact nearest point of the hull instead of
+  // GJK's iterative one, which meets it only to a relative tolerance (false: Bullet's GJK)
+  bool exact_sphere_contacts = true;
   double max_linear_speed = 20.0;                    // any body faster: runaway, episode failed [m/s]
   double max_angular_speed = 200.0;                  // [rad/s]
 };

@@ -27,9 +27,9 @@ namespace slip {
 namespace {
 
 // scenes/basics/basics_arm_hold.yaml, its whole 2 s (re-pin: see the top of this file)
-constexpr std::uint64_t kArmHoldHash = 0x81070a5b2a3ca558ull;
+constexpr std::uint64_t kArmHoldHash = 0x3f032d5ec64eb2b7ull;
 // scenes/slip/slip_train_b.yaml with 3 s of free slip after the slope (re-pin: see the top of this file)
-constexpr std::uint64_t kSlipTrainBHash = 0xc5065d787542ef44ull;
+constexpr std::uint64_t kSlipTrainBHash = 0xe395edfa91b0e158ull;
 
 std::string Hex(std::uint64_t v) {
   std::ostringstream out;

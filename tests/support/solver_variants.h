@@ -1,7 +1,8 @@
 #pragma once
 // What a convergence test holds the default slip model against: half the step, the solver run far
-// tighter, and the solver's rows started from zero (Bullet's multibody default) instead of from the last
-// step's impulses; and the check that two free slips reach 90 and 150 deg at the same times.
+// tighter, the solver's rows started from zero (Bullet's multibody default) instead of from the last
+// step's impulses, and the pads' contact points from Bullet's GJK instead of the exact sphere-hull
+// query; and the check that two free slips reach 90 and 150 deg at the same times.
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,12 @@ inline std::vector<SolverVariant> ConvergenceVariants() {
   tight.residual_threshold = 1e-16;
   WorldConfig cold = defaults;
   cold.multibody_warm_start = 0.0;
-  return {{"0.5 ms step", half_step, true}, {"1000 iterations to 1e-16", tight}, {"cold start", cold}};
+  WorldConfig gjk = defaults;
+  gjk.exact_sphere_contacts = false;
+  return {{"0.5 ms step", half_step, true},
+          {"1000 iterations to 1e-16", tight},
+          {"cold start", cold},
+          {"GJK pad contacts", gjk}};
 }
 
 /// t90 and t150 of `other` within `tolerance` (relative) of the reference's; both must reach 150 deg.

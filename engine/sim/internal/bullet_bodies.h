@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/core/convex_polyhedron.h"
 #include "engine/sim/rigid_body_groups.h"
 #include "engine/sim/robot_model.h"
 #include "engine/sim/world_config.h"
@@ -28,6 +29,7 @@ struct BulletBody {
   std::unique_ptr<btMultiBody> multibody;            // articulated models
   std::unique_ptr<btRigidBody> rigid;                // single-body models
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<ConvexPolyhedron>> polyhedra;  // of the polyhedral shapes, in their user pointers
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;   // index = group
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<btMultiBodyJointMotor*> motors;        // movable index -> motor (null for mimic)

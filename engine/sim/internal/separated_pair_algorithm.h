@@ -14,18 +14,29 @@
 // Bullet's, unchanged: with or without the skipping a run is the same bit for bit
 // (tests/sim/separated_pair_algorithm_test.cpp). The first call always runs Bullet's algorithm, which
 // creates the pair's manifold when it would have.
+//
+// A sphere against a box or a hull (the pads' domes against the objects) is queried exactly instead of
+// by Bullet's GJK (sphere_polyhedron_contact.h), into a manifold kept as Bullet keeps it. That pair's
+// first call creates the manifold itself.
 
 #include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 
 namespace slip::internal {
 
+/// What the algorithm does in place of Bullet's convex-convex narrowphase.
+struct PairOptions {
+  bool skip_separated = true;           ///< skip pairs a distance bound proves apart (bit for bit Bullet's)
+  bool exact_sphere_polyhedron = true;  ///< a sphere against a polyhedral hull: the exact nearest point
+};
+
 class SeparatedPairAlgorithm final : public btCollisionAlgorithm {
  public:
   /// `skipped` counts the skipped calls of every pair of a configuration.
   SeparatedPairAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
                          const btCollisionObjectWrapper* body1, btConvexPenetrationDepthSolver* pd_solver,
-                         long* skipped);
+                         const PairOptions& options, long* skipped);
+  ~SeparatedPairAlgorithm() override;
 
   void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                         const btDispatcherInfo& info, btManifoldResult* result) override;
@@ -34,11 +45,13 @@ class SeparatedPairAlgorithm final : public btCollisionAlgorithm {
   void getAllContactManifolds(btManifoldArray& manifolds) override;
 
   struct CreateFunc : public btCollisionAlgorithmCreateFunc {
-    CreateFunc(btConvexPenetrationDepthSolver* solver, long* skipped_calls) : pd_solver(solver), skipped(skipped_calls) {}
+    CreateFunc(btConvexPenetrationDepthSolver* solver, const PairOptions& pair_options, long* skipped_calls)
+        : pd_solver(solver), options(pair_options), skipped(skipped_calls) {}
     btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                    const btCollisionObjectWrapper* body0,
                                                    const btCollisionObjectWrapper* body1) override;
     btConvexPenetrationDepthSolver* pd_solver;
+    PairOptions options;
     long* skipped;
   };
 
@@ -46,14 +59,21 @@ class SeparatedPairAlgorithm final : public btCollisionAlgorithm {
   // the lower bound on D at the poses it was measured at, if the pair was found apart
   bool CanSkip(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1, double threshold) const;
   void MeasureSeparation(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1);
+  // the contact query of a sphere-polyhedron pair (sphere_polyhedron_contact.h)
+  void SphereContact(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                     const btDispatcherInfo& info, btManifoldResult* result);
 
   btConvexConvexAlgorithm bullet_;
-  btPersistentManifold* manifold_ = nullptr;  // Bullet's manifold for the pair, once created
+  btPersistentManifold* manifold_ = nullptr;  // the pair's manifold, once created
   bool apart_ = false;                        // separation_ and the poses below are valid
   double separation_ = 0.0;                   // [m] lower bound on D at pose0_, pose1_
   btTransform pose0_, pose1_;                 // the shapes' world poses when it was measured
-  btVector3 axis_{0, 1, 0};                   // GJK's last separating axis (its next start)
   double radius0_ = 0.0, radius1_ = 0.0;      // [m] bounding radii of the shapes about their origins
+  bool skip_;
+  bool exact_sphere_;                         // queried by SphereContact, never by Bullet's algorithm
+  btPersistentManifold* shared_manifold_;     // a manifold the caller shares with the pair, or null
+  bool own_manifold_ = false;                 // SphereContact created manifold_ (and releases it)
+  btConvexPenetrationDepthSolver* pd_solver_;
   long* skipped_;
 };
 
@@ -61,16 +81,16 @@ class SeparatedPairAlgorithm final : public btCollisionAlgorithm {
 /// (the special pairs, sphere-sphere, box-box, convex-plane, keep Bullet's algorithms).
 class SlipCollisionConfiguration final : public btDefaultCollisionConfiguration {
  public:
-  /// `skip_separated_pairs` false: Bullet's default algorithms for every pair (only the algorithm pool's
-  /// elements are sized for SeparatedPairAlgorithm either way).
-  explicit SlipCollisionConfiguration(bool skip_separated_pairs);
+  /// Both options off: Bullet's default algorithms for every pair (only the algorithm pool's elements are
+  /// sized for SeparatedPairAlgorithm either way).
+  explicit SlipCollisionConfiguration(const PairOptions& options);
   ~SlipCollisionConfiguration() override;
   btCollisionAlgorithmCreateFunc* getCollisionAlgorithmCreateFunc(int proxy_type0, int proxy_type1) override;
   /// Narrowphase calls skipped so far, all pairs together.
   long skipped_calls() const { return skipped_calls_; }
 
  private:
-  bool skip_;
+  bool ours_;
   long skipped_calls_ = 0;
   SeparatedPairAlgorithm::CreateFunc separated_;
 };
