@@ -26,6 +26,7 @@ void BM_SlipRigStep(benchmark::State& state) {
   config.world.solver_iterations = static_cast<int>(state.range(1));
   config.world.skip_separated_pairs = state.range(2) != 0;
   config.world.multibody_warm_start = static_cast<double>(state.range(3));
+  config.world.exact_sphere_contacts = state.range(4) != 0;
   SlipRig rig(config);
   ToolRotationDrive drive(rig);
   testing::StartFreeSlip(rig, drive, opening);
@@ -41,16 +42,18 @@ void BM_SlipRigStep(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * config.world.dt, benchmark::Counter::kIsRate);
 }
 // args: object (0 train_b, 1 train_a), PGS iterations, skipping of separated pairs (1 on, 0 off), the
-// solver's rows warm-started from the last step (1, the default) or started from zero (0, Bullet's default)
+// solver's rows warm-started from the last step (1, the default) or started from zero (0, Bullet's
+// default), the pads' contact points exact (1, the default) or from Bullet's GJK (0)
 BENCHMARK(BM_SlipRigStep)
-    ->ArgNames({"object", "iterations", "skip", "warm"})
-    ->Args({0, 100, 1, 1})
-    ->Args({0, 100, 1, 0})
-    ->Args({0, 100, 0, 1})
-    ->Args({0, 50, 1, 0})
-    ->Args({1, 100, 1, 1})
-    ->Args({1, 100, 1, 0})
-    ->Args({1, 100, 0, 1})
+    ->ArgNames({"object", "iterations", "skip", "warm", "exact"})
+    ->Args({0, 100, 1, 1, 1})
+    ->Args({0, 100, 1, 1, 0})
+    ->Args({0, 100, 1, 0, 1})
+    ->Args({0, 100, 0, 1, 1})
+    ->Args({0, 100, 0, 0, 0})
+    ->Args({1, 100, 1, 1, 1})
+    ->Args({1, 100, 1, 1, 0})
+    ->Args({1, 100, 1, 0, 1})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The pads' exact sphere-hull contact against Bullet's GJK: a 20 mm sphere (the pad's dome) at rest
 // against the Training B tube's hull (56 sides) and against a box, just apart and pressed in, over a
-// face and over the edge between two faces. Both report the same one point, the exact one at the depth
+// face and over the edge between two faces, and with its centre inside the core. Both report the same one point, the exact one at the depth
 // the geometry gives (the exact query itself: tests/core/convex_polyhedron_test.cpp). On the mesh hull
 // they differ by 0.24 um: GJK reads the hull's points, the exact query its polyhedral features (the faces
 // the taxel rays see too), which Bullet rebuilds from those points on its hull computer's integer grid.
@@ -98,6 +98,16 @@ TEST(SpherePolyhedronContactTest, ABoxGivesGjksPointOverAFaceAndAnEdge) {
     ExpectSameContact("", true, Eigen::Vector3d(0.02 + diagonal, 0.015 + diagonal, 0.0),
                       depth - (std::sqrt(2.0) - 1.0) * margin);
   }
+}
+
+TEST(SpherePolyhedronContactTest, ACentreInsideTheCoreFallsBackOnGjkAndItsPenetrationSolver) {
+  // the centre 2 mm inside the box's +x face, 1 mm inside its core: both runs take GJK and EPA
+  const Eigen::Vector3d centre(0.018, 0.003, 0.01);
+  const ContactPoint exact = ContactAt("", true, centre, true);
+  const ContactPoint gjk = ContactAt("", true, centre, false);
+  EXPECT_NEAR(exact.distance, -(kPad + 0.002), 1e-6);
+  EXPECT_EQ(exact.distance, gjk.distance);
+  EXPECT_EQ(exact.normal_W, gjk.normal_W);
 }
 
 }  // namespace
