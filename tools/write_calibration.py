@@ -40,6 +40,8 @@ def openings(gridsearch_dir):
     for oid, g in found.items():
         if g.get("opening_units") is None:
             raise SystemExit(f"{gridsearch_dir}/{oid}.json: no opening in 0..15 units slips past 90 deg in 7 s")
+        if "dt_ms" not in g:
+            raise SystemExit(f"{gridsearch_dir}/{oid}.json: no dt_ms (the physics step): rerun slipsim gridsearch")
     return sorted(found.items(), key=lambda kv: (ORDER.index(kv[0]) if kv[0] in ORDER else len(ORDER), kv[0]))
 
 
@@ -73,6 +75,10 @@ def main():
     with open(args.sweep) as f:
         sweep = json.load(f)
     lookahead, used = chosen_lookahead(sweep)
+    searched = openings(args.gridsearch)
+    steps = {g["dt_ms"] for _, g in searched}
+    if len(steps) != 1:
+        raise SystemExit(f"{args.gridsearch}: the grid searches ran at different physics steps: {sorted(steps)} ms")
     commit = commit_of(args.root)
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
     lines = [
@@ -81,7 +87,9 @@ def main():
         "format: slipsim-calibration-1",
         "openings:",
         "  # the paper's grid search: after a full grasp, the smallest opening in 0..15 units at which the",
-        "  # object slips past 90 deg within 7 s; times from the slope, null = not within 7 s",
+        "  # object slips past 90 deg within 7 s; times from the slope, null = not within 7 s; the openings",
+        "  # hold for the physics step they were searched at",
+        f"  physics_step_ms: {steps.pop():g}",
         "  provenance:",
         "    source: slipsim gridsearch --object ID",
         f"    seed: {args.seed}",
@@ -89,7 +97,7 @@ def main():
         f"    date: {now}",
         "  objects:",
     ]
-    for oid, g in openings(args.gridsearch):
+    for oid, g in searched:
         lines.append(f"    {oid}: {{open_units: {g['opening_units']}, time_to_90_s: {time_text(g.get('time_to_90_s'))}, "
                      f"time_to_180_s: {time_text(g.get('time_to_180_s'))}}}")
     lines += [

@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "engine/config/yaml_document.h"
-#include "engine/sim/world_config.h"
 #include "engine/config/yaml_reader.h"
 #include "slip_build_info.h"
 
@@ -46,13 +45,13 @@ CalibrationProvenance ReadProvenance(const YamlReader& r, const YAML::Node& sect
 
 }  // namespace
 
-double CalibratedStep() { return WorldConfig{}.dt; }
-
 std::optional<std::string> CalibratedStepMismatch(double dt) {
-  if (std::abs(dt - CalibratedStep()) <= 1e-12) return std::nullopt;
+  const Calibration& calibration = ActiveCalibration();
+  if (std::abs(dt - calibration.openings_step) <= 1e-12) return std::nullopt;
   std::ostringstream message;
-  message << "the calibrated openings were grid-searched at a " << CalibratedStep() * 1e3
-          << " ms step and this scene steps at " << dt * 1e3 << " ms, where the firmest grip that slips can differ by a unit";
+  message << "the calibrated openings (" << calibration.file << ") were grid-searched at a "
+          << calibration.openings_step * 1e3 << " ms step and this scene steps at " << dt * 1e3
+          << " ms, where the firmest grip that slips can differ by a unit";
   return message.str();
 }
 
@@ -73,7 +72,9 @@ Calibration LoadCalibration(const std::string& file) {
   c.file = file;
   // openings: per object the grid search's result
   const YAML::Node openings = r.Required(root, "calibration", "openings");
-  r.CheckMap(openings, "openings", {"provenance", "objects"});
+  r.CheckMap(openings, "openings", {"physics_step_ms", "provenance", "objects"});
+  // absent in files written before the key: their grid searches ran at the default 1 ms step
+  c.openings_step = 1e-3 * r.Number(openings, "physics_step_ms", 1.0, Range{0.0, 10.0, true});
   c.openings_provenance = ReadProvenance(r, openings, "openings");
   const YAML::Node objects = r.Required(openings, "openings", "objects");
   if (!objects.IsMap() || objects.size() == 0) r.Fail(objects, "objects", "expected a map of object ids", kSchemaHint);

@@ -31,6 +31,7 @@ struct CalibrationProvenance {
 struct Calibration {
   std::string file;                                   ///< where it was read from
   std::map<std::string, CalibratedOpening> openings;  ///< by object id
+  double openings_step = 1e-3;                        ///< [s] the physics step the grid search ran at
   CalibrationProvenance openings_provenance;
   int lookahead = 0;                                  ///< the dpm_stopper's l [prediction steps of 10 ms], 0..19
   std::vector<std::string> lookahead_objects;         ///< the objects the sweep chose it on
@@ -53,14 +54,11 @@ std::string CalibrationFile();
 /// no opening or lookahead never read it.
 const Calibration& ActiveCalibration();
 
-/// The physics step the calibrated openings hold for [s]: `slipsim gridsearch` runs at the default
-/// WorldConfig step. The grid search finds the firmest grip that slips, which sits where a grip either
-/// creeps on or comes to rest after the slope, and at another step that edge can move by a unit
-/// (engine/README.md, "Convergence in the step and the solver").
-double CalibratedStep();
-
-/// Why a scene stepping at `dt` [s] cannot take a calibrated opening (a step other than
-/// CalibratedStep(): it must give its opening itself), or nullopt when it can.
+/// Why a scene stepping at `dt` [s] cannot take the active calibration's openings, or nullopt when it
+/// can: the openings hold for the physics step they were grid-searched at (`openings_step`). The grid
+/// search finds the firmest grip that slips, which sits where a grip either creeps on or comes to rest
+/// after the slope, and at another step that edge can move by a unit (engine/README.md, "Convergence in
+/// the step and the solver"). Reads the active calibration: ask only where an opening would come from it.
 std::optional<std::string> CalibratedStepMismatch(double dt);
 
 }  // namespace slip

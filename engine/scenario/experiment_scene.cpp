@@ -59,9 +59,10 @@ ExperimentConfig ExperimentConfigFromScene(const SceneConfig& scene) {
   const std::string id = e.bundled ? std::filesystem::path(e.object_urdf).stem().string() : std::string();
   const std::optional<int> opening = e.open_units ? e.open_units : BundledOpeningUnits(id);
   // a calibrated opening the controller will use holds for the calibration's step only
-  if (const auto mismatch = CalibratedStepMismatch(scene.world.dt); mismatch && opening && !e.open_units && !params.count("open_units"))
-    throw ConfigError(scene.file + ": " + *mismatch +
-                      ": give experiment.grasp.open_units for this step (e.g. --set experiment.grasp.open_units=N)");
+  if (opening && !e.open_units && !params.count("open_units"))
+    if (const auto mismatch = CalibratedStepMismatch(scene.world.dt))
+      throw ConfigError(scene.file + ": " + *mismatch +
+                        ": give experiment.grasp.open_units for this step (e.g. --set experiment.grasp.open_units=N)");
   if (opening) c.params.Offer("open_units", std::to_string(*opening));
   // the lookahead l as calibrated for this simulator, for the controllers that close the gripper when the
   // DPM's v[l] reaches the target: the time from that decision to a stopped object is the gripper's,

@@ -354,8 +354,9 @@ SceneConfig LoadScene(const std::string& file, const std::vector<std::string>& o
     // neither: a bundled object opens by its calibrated (grid-searched) opening, at the calibration's step
     if (!slip.opening_units && !slip.grip_force && bundled) {
       slip.opening_units = ActiveCalibration().OpeningUnits(std::filesystem::path(slip.object_urdf).stem().string());
-      if (const auto mismatch = CalibratedStepMismatch(s.world.dt); mismatch && slip.opening_units)
-        r.Fail(n, "slip", *mismatch, "give open_units (or grip_force_n) for this step");
+      if (slip.opening_units)
+        if (const auto mismatch = CalibratedStepMismatch(s.world.dt))
+          r.Fail(n, "slip", *mismatch, "give open_units (or grip_force_n) for this step");
     }
     if (slip.opening_units.has_value() == slip.grip_force.has_value())
       r.Fail(n, "slip", "give exactly one of open_units and grip_force_n", "the grasp is either opened or held");

@@ -72,6 +72,9 @@ TEST(CalibrationTest, ReadsOpeningsTimesLookaheadAndProvenance) {
   EXPECT_EQ(c.openings_provenance.commit, "abc1234");
   EXPECT_EQ(c.lookahead_provenance.source, "slipsim evaluate --lookahead-sweep");
   EXPECT_EQ(c.lookahead_provenance.seed, 1u);
+  EXPECT_DOUBLE_EQ(c.openings_step, 1e-3);  // absent: the default 1 ms step
+  const Calibration half = LoadCalibration(dir.Write("h.yaml", Replace(kValid, "openings:\n", "openings:\n  physics_step_ms: 0.5\n")));
+  EXPECT_DOUBLE_EQ(half.openings_step, 0.5e-3);
 }
 
 TEST(CalibrationTest, ShippedFileCoversEveryBundledObjectAndIsTheActiveOne) {
@@ -106,6 +109,8 @@ TEST(CalibrationTest, BadFilesGiveOneLineNamingTheFile) {
   EXPECT_EQ(Error(Replace(kValid, "  trials: 3\n", "  trails: 3\n")),
             "FILE:10: key 'trails': unknown key in 'lookahead': expected one of chosen_on, dpm_stopper, provenance, trials");
   EXPECT_EQ(Error(Replace(kValid, "commit: abc1234, date", "date")).substr(0, 28), "FILE:3: key 'commit': missin");
+  EXPECT_EQ(Error(Replace(kValid, "openings:\n", "openings:\n  physics_step_ms: 0\n")),
+            "FILE:3: key 'physics_step_ms': value 0 out of range: must lie in (0, 10]");
   std::string missing = TempDir().Path("none.yaml");
   try {
     LoadCalibration(missing);
@@ -171,8 +176,10 @@ TEST(CalibrationTest, ScenesInheritTheCalibrationAndMayOverride) {
 TEST(CalibrationTest, ReproduceWriterOutputLoads) {
   if (std::system("/usr/bin/python3 -c 'import sys' > /dev/null 2>&1") != 0) GTEST_SKIP() << "no /usr/bin/python3";
   TempDir dir;
-  dir.Write("grid/train_a.json", R"({"object": "a.urdf", "opening_units": 5, "time_to_90_s": 5.62, "time_to_180_s": 5.81})");
-  dir.Write("grid/object_3.json", R"({"object": "b.urdf", "opening_units": 8, "time_to_90_s": 6.355, "time_to_180_s": null})");
+  dir.Write("grid/train_a.json",
+            R"({"object": "a.urdf", "opening_units": 5, "time_to_90_s": 5.62, "time_to_180_s": 5.81, "dt_ms": 0.5})");
+  dir.Write("grid/object_3.json",
+            R"({"object": "b.urdf", "opening_units": 8, "time_to_90_s": 6.355, "time_to_180_s": null, "dt_ms": 0.5})");
   std::string controllers_a, controllers_b;
   for (int l = 0; l < 20; ++l) {
     // train_a is best at l = 4, train_b at l = 6; their mean |offset| together is smallest at l = 5
@@ -200,6 +207,11 @@ TEST(CalibrationTest, ReproduceWriterOutputLoads) {
   EXPECT_EQ(c.lookahead_trials, 3);
   EXPECT_EQ(c.lookahead_provenance.seed, 7u);
   EXPECT_EQ(c.openings_provenance.commit, "unknown");  // the temporary folder is no git tree
+  EXPECT_DOUBLE_EQ(c.openings_step, 0.5e-3);            // the step the grid searches ran at
+  // grid searches at different steps make no calibration
+  dir.Write("grid/object_3.json",
+            R"({"object": "b.urdf", "opening_units": 8, "time_to_90_s": 6.355, "time_to_180_s": null, "dt_ms": 1})");
+  EXPECT_NE(std::system((cmd + " 2> /dev/null").c_str()), 0);
 }
 
 }  // namespace

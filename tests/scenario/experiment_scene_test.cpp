@@ -75,7 +75,8 @@ TEST_F(ExperimentSceneTest, BundledObjectsGetTheirGridSearchedOpening) {
     ADD_FAILURE() << "a 0.5 ms step took the 1 ms opening";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              bundled + ": the calibrated openings were grid-searched at a 1 ms step and this scene steps at 0.5 ms, "
+              bundled + ": the calibrated openings (" + CalibrationFile() +
+                  ") were grid-searched at a 1 ms step and this scene steps at 0.5 ms, "
                         "where the firmest grip that slips can differ by a unit: give experiment.grasp.open_units "
                         "for this step (e.g. --set experiment.grasp.open_units=N)");
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/config_error.h"
+#include "engine/scenario/calibration.h"
 #include "engine/scenario/scene_config.h"
 #include "tests/support/inline_urdf.h"
 #include "tests/support/temp_dir.h"
@@ -78,7 +79,8 @@ TEST_F(SceneLoaderTest, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(Error("format: [unclosed\n"), "FILE:2: malformed YAML: end of sequence flow not found: check indentation and syntax");
   // a bundled object's calibrated opening holds for the step it was grid-searched at
   EXPECT_EQ(Error("format: slipsim-scene-1\nworld:\n  dt_ms: 0.5\nslip:\n  object: train_b\n"),
-            "FILE:5: key 'slip': the calibrated openings were grid-searched at a 1 ms step and this scene steps at "
+            "FILE:5: key 'slip': the calibrated openings (" + CalibrationFile() +
+                ") were grid-searched at a 1 ms step and this scene steps at "
             "0.5 ms, where the firmest grip that slips can differ by a unit: give open_units (or grip_force_n) for "
             "this step");
   EXPECT_EQ(Error("format: slipsim-scene-1\nworld:\n  dt_ms: 0.5\nslip:\n  object: train_b\n  open_units: 5\n"),

@@ -92,6 +92,11 @@ def section_calibration(page, results, root):
         rows.append([oid, o["open_units"], fmt(s, 0)])
         if s != o["open_units"]:
             differ.append(oid)
+    # files written before the physics step was recorded searched at the default 1 ms
+    step, shipped_step = (c["openings"].get("physics_step_ms", 1) for c in (ours, shipped))
+    rows.append(["physics step of the grid search [ms]", fmt(step, 2), fmt(shipped_step, 2)])
+    if step != shipped_step:
+        differ.append("physics step")
     rows.append(["dpm_stopper lookahead l", ours["lookahead"]["dpm_stopper"], shipped["lookahead"]["dpm_stopper"]])
     if ours["lookahead"]["dpm_stopper"] != shipped["lookahead"]["dpm_stopper"]:
         differ.append("lookahead")

@@ -24,7 +24,7 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 }  // namespace
 
-nlohmann::json GridSearchJson(const std::string& urdf, const GridSearchResult& g) {
+nlohmann::json GridSearchJson(const std::string& urdf, const GridSearchResult& g, double dt) {
   nlohmann::json angles = nlohmann::json::array();
   for (double a : g.max_angle_per_unit) angles.push_back(a * kRadToDeg);
   auto or_null = [](double v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
@@ -32,7 +32,8 @@ nlohmann::json GridSearchJson(const std::string& urdf, const GridSearchResult& g
           {"opening_units", g.opening_units < 0 ? nlohmann::json(nullptr) : nlohmann::json(g.opening_units)},
           {"time_to_90_s", or_null(g.time_to_90)},
           {"time_to_180_s", or_null(g.time_to_180)},
-          {"max_angle_deg_per_unit", angles}};
+          {"max_angle_deg_per_unit", angles},
+          {"dt_ms", dt * 1e3}};
 }
 
 void PrintGridSearch(const nlohmann::json& g) {
@@ -42,8 +43,9 @@ void PrintGridSearch(const nlohmann::json& g) {
     return;
   }
   auto seconds = [](const nlohmann::json& v) { return v.is_null() ? std::string("never") : fmt::format("{:.2f} s", v.get<double>()); };
-  fmt::print("{}: opening {} units, time to 90 deg {}, to 180 deg {}\n", object, g.at("opening_units").get<int>(),
-             seconds(g.at("time_to_90_s")), seconds(g.at("time_to_180_s")));
+  fmt::print("{}: opening {} units, time to 90 deg {}, to 180 deg {} (at a {:g} ms step)\n", object,
+             g.at("opening_units").get<int>(), seconds(g.at("time_to_90_s")), seconds(g.at("time_to_180_s")),
+             g.at("dt_ms").get<double>());
 }
 
 std::vector<std::string> ReadObjectList(const std::string& spec) {
@@ -67,8 +69,8 @@ std::vector<std::string> ReadObjectList(const std::string& spec) {
   return out;
 }
 
-void RunManyGridSearches(const std::vector<std::string>& objects, uint64_t seed, int jobs, const std::string& out,
-                         const scale::ShardedRunOptions& run, bool json) {
+void RunManyGridSearches(const std::vector<std::string>& objects, uint64_t seed, double dt, int jobs,
+                         const std::string& out, const scale::ShardedRunOptions& run, bool json) {
   scale::ProcessGroup& group = scale::ProcessGroup::World();
   std::vector<std::string> urdfs;
   nlohmann::json fingerprint_objects = nlohmann::json::array();
@@ -87,7 +89,7 @@ void RunManyGridSearches(const std::vector<std::string>& objects, uint64_t seed,
     CheckOutputWritable(out);
     dir = std::make_unique<scale::BlockDirectory>(
         group, scale::BlockDirFor(run, out),
-        nlohmann::json{{"command", "gridsearch"}, {"version", SLIP_VERSION}, {"seed", seed},
+        nlohmann::json{{"command", "gridsearch"}, {"version", SLIP_VERSION}, {"seed", seed}, {"dt_ms", dt * 1e3},
                        {"objects", fingerprint_objects},
                        {"robot_files_digest", scale::FilesDigest(SlipRigSourceFiles(SlipRigConfig{}, {}))},
                        {"object_defaults", ProcessObjectDefaultsText()},
@@ -101,7 +103,8 @@ void RunManyGridSearches(const std::vector<std::string>& objects, uint64_t seed,
     SlipRigConfig rig;
     rig.object_urdf = urdfs[static_cast<size_t>(i)];
     rig.seed = seed;
-    return GridSearchJson(rig.object_urdf, GridSearchOpening(rig));
+    rig.world.dt = dt;
+    return GridSearchJson(rig.object_urdf, GridSearchOpening(rig), dt);
   });
   progress.Finish();
   if (!PrintsSummary()) return;

@@ -13,7 +13,8 @@
 
 namespace slip::cli {
 
-nlohmann::json GridSearchJson(const std::string& urdf, const GridSearchResult& g);
+/// One grid search as JSON; `dt` [s] the physics step it ran at (recorded as dt_ms).
+nlohmann::json GridSearchJson(const std::string& urdf, const GridSearchResult& g, double dt);
 void PrintGridSearch(const nlohmann::json& result);
 
 /// "a,b,c" or "@FILE" (one id or URDF a line; blank lines and # comments skipped).
@@ -21,7 +22,7 @@ std::vector<std::string> ReadObjectList(const std::string& spec);
 
 /// The grid search of every object; results in the order given, to `out` (JSON array) when set, and
 /// printed (lines or, with `json`, the array) by rank 0.
-void RunManyGridSearches(const std::vector<std::string>& objects, uint64_t seed, int jobs, const std::string& out,
-                         const scale::ShardedRunOptions& run, bool json);
+void RunManyGridSearches(const std::vector<std::string>& objects, uint64_t seed, double dt, int jobs,
+                         const std::string& out, const scale::ShardedRunOptions& run, bool json);
 
 }  // namespace slip::cli

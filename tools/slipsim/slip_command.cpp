@@ -11,6 +11,7 @@
 #include "engine/core/config_error.h"
 #include "engine/scenario/slip_procedure.h"
 #include "engine/scenario/slip_trajectory_hash.h"
+#include "engine/sim/world_config.h"
 #include "tools/slipsim/object_options.h"
 #include "tools/slipsim/progress_line.h"
 #include "tools/slipsim/gridsearch_many.h"
@@ -142,6 +143,7 @@ void AddGridSearchCommand(CLI::App& app) {
     std::string object, objects, out;
     bool json = false;
     uint64_t seed = 1;
+    double dt_ms = WorldConfig{}.dt * 1e3;
     int jobs = 0;
     scale::ShardedRunOptions run;
   };
@@ -152,6 +154,9 @@ void AddGridSearchCommand(CLI::App& app) {
                                "spread over threads and MPI processes");
   one->excludes(many);
   cmd->add_option("--seed", o->seed, "Random seed");
+  cmd->add_option("--dt-ms", o->dt_ms,
+                  "Physics step [ms] (the openings hold for the step they were searched at; a calibration file records it)")
+      ->check(CLI::Range(0.01, 10.0));
   cmd->add_option("--jobs", o->jobs, "Worker threads per process (0 = the cores, shared among the processes here)");
   cmd->add_option("--out", o->out, "With --objects: write the results (a JSON array in the order given); runs in blocks");
   cmd->add_flag("--json", o->json, "Print JSON");
@@ -164,19 +169,20 @@ void AddGridSearchCommand(CLI::App& app) {
       rig.object_urdf = ResolveObjectUrdf(o->object);
       NoteInferredObject(rig.object_urdf);
       rig.seed = o->seed;
+      rig.world.dt = o->dt_ms * 1e-3;
       ProgressLine progress(!o->json);
       const GridSearchResult g = GridSearchOpening(rig, 15, 7.0, [&](int n) {
         progress.Update("gridsearch", n, 16, fmt::format("trying opening {}", n));
       });
       progress.Finish();
       if (o->json) {
-        std::cout << GridSearchJson(rig.object_urdf, g).dump(1) << "\n";
+        std::cout << GridSearchJson(rig.object_urdf, g, rig.world.dt).dump(1) << "\n";
       } else {
-        PrintGridSearch(GridSearchJson(rig.object_urdf, g));
+        PrintGridSearch(GridSearchJson(rig.object_urdf, g, rig.world.dt));
       }
       return;
     }
-    RunManyGridSearches(ReadObjectList(o->objects), o->seed, o->jobs, o->out, o->run, o->json);
+    RunManyGridSearches(ReadObjectList(o->objects), o->seed, o->dt_ms * 1e-3, o->jobs, o->out, o->run, o->json);
   });
 }
 

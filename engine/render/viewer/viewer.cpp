@@ -56,7 +56,8 @@ void OpenScene(ViewerState& s, const std::string& file) {
   const std::string object = s.object_index >= 0 ? s.objects[s.object_index] : "";
   // the object's calibrated opening, at the step it holds for (at another, loading the scene says why not)
   const auto calibrated = [&]() -> std::optional<int> {
-    return CalibratedStepMismatch(plain.world.dt) ? std::nullopt : BundledOpeningUnits(object);
+    const std::optional<int> units = BundledOpeningUnits(object);
+    return units && CalibratedStepMismatch(plain.world.dt) ? std::nullopt : units;
   };
   if (plain.experiment) {
     if (!object.empty()) {

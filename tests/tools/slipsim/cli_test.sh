@@ -34,6 +34,16 @@ expect_bad missing_scene "scene file not found" run "$tmp/none.yaml"
 expect_bad unknown_object "no_such_object: no such object or file" slip --object no_such_object --open 3
 expect_bad unknown_object_grid "no_such_object: no such object or file" gridsearch --object no_such_object
 
+# calibrated openings hold for the step their grid search ran at (the file's physics_step_ms)
+sed '0,/^  provenance:/s//  physics_step_ms: 0.5\n  provenance:/' "$root/assets/calibration/calibration.yaml" >"$tmp/cal05.yaml"
+expect_bad step_mismatch "were grid-searched at a 1 ms step and this scene steps at 0.5 ms" \
+  run "$root/scenes/slip/slip_train_b.yaml" --set world.dt_ms=0.5
+SLIPSIM_CALIBRATION="$tmp/cal05.yaml" "$slipsim" run "$root/scenes/slip/slip_train_b.yaml" --set world.dt_ms=0.5 \
+  --duration-s 0.05 >/dev/null 2>"$tmp/err"
+check "a 0.5 ms scene takes a 0.5 ms calibration's opening" test $? -eq 0
+SLIPSIM_CALIBRATION="$tmp/cal05.yaml" "$slipsim" run "$root/scenes/slip/slip_train_b.yaml" >/dev/null 2>"$tmp/err"
+check "and a 1 ms scene does not" grep -qF "were grid-searched at a 0.5 ms step and this scene steps at 1 ms" "$tmp/err"
+
 # inspect the UR5: 6 revolute joints in RTDE order
 "$slipsim" inspect "$root/assets/robots/ur5/ur5.urdf" --json >"$tmp/ur5.json"
 check "inspect --json exit 0" test $? -eq 0

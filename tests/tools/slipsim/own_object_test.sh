@@ -52,6 +52,7 @@ check "slip notes the inferred values in one line" test "$(grep -c "^note: $can:
 check "gridsearch exit 0" test $? -eq 0
 opening=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["opening_units"])' "$tmp/grid1.json")
 check "gridsearch finds an opening in 0..15 ($opening)" test "$opening" -ge 0 -a "$opening" -le 15
+check "gridsearch records its physics step (1 ms)" python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["dt_ms"] == 1' "$tmp/grid1.json"
 "$slipsim" object-template "$can" >"$tmp/template.out"
 check "object-template writes the sidecar" test -s "$tmp/can.contact.yaml"
 check "the template comments every value" test "$(grep -cE '^ +[a-z_]+: .+ # ' "$tmp/can.contact.yaml")" -ge 18
