@@ -1,9 +1,11 @@
 // The pads' exact sphere-hull contact against Bullet's GJK: a 20 mm sphere (the pad's dome) at rest
 // against the Training B tube's hull (56 sides) and against a box, just apart and pressed in, over a
-// face and over the edge between two faces, and with its centre inside the core. Both report the same one point, the exact one at the depth
-// the geometry gives (the exact query itself: tests/core/convex_polyhedron_test.cpp). On the mesh hull
+// face and over the edge between two faces, and with its centre inside the core. Both report the same one
+// point, the exact one at the depth the geometry gives (the exact query itself:
+// tests/core/convex_polyhedron_test.cpp). On the mesh hull
 // they differ by 0.24 um: GJK reads the hull's points, the exact query its polyhedral features (the faces
-// the taxel rays see too), which Bullet rebuilds from those points on its hull computer's integer grid.
+// the taxel rays see too), which Bullet computes from those points once more (a second hull, planes through
+// its faces' vertices).
 
 #include <gtest/gtest.h>
 
@@ -50,11 +52,11 @@ void ExpectSameContact(const std::string& urdf, bool box, const Eigen::Vector3d&
   const ContactPoint exact = ContactAt(urdf, box, centre, true);
   const ContactPoint gjk = ContactAt(urdf, box, centre, false);
   if (!std::isnan(depth_expected)) EXPECT_NEAR(exact.distance, -depth_expected, 1e-8) << centre.transpose();
-  const double grid = box ? 1e-8 : 5e-7;  // [m] the hull's rebuild (above)
-  EXPECT_NEAR(exact.distance, gjk.distance, grid) << centre.transpose();
+  const double rebuild = box ? 1e-8 : 5e-7;  // [m] the hull's second computation (above)
+  EXPECT_NEAR(exact.distance, gjk.distance, rebuild) << centre.transpose();
   EXPECT_LT((exact.normal_W - gjk.normal_W).norm(), 1e-5) << centre.transpose();
-  EXPECT_LT((exact.p_W_on_a - gjk.p_W_on_a).norm(), grid) << centre.transpose();
-  EXPECT_LT((exact.p_W_on_b - gjk.p_W_on_b).norm(), grid) << centre.transpose();
+  EXPECT_LT((exact.p_W_on_a - gjk.p_W_on_a).norm(), rebuild) << centre.transpose();
+  EXPECT_LT((exact.p_W_on_b - gjk.p_W_on_b).norm(), rebuild) << centre.transpose();
 }
 
 // [m] the tube's surface (margin included) from its axis along the horizontal direction at `angle`
