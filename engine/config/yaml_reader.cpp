@@ -34,8 +34,12 @@ void YamlReader::Fail(const YAML::Node& at, const std::string& key, const std::s
 void YamlReader::CheckMap(const YAML::Node& map, const std::string& section,
                           std::initializer_list<const char*> keys) const {
   if (!map.IsMap()) Fail(map, section, "expected a map", schema_hint_);
+  std::vector<std::string> seen;  // yaml-cpp keeps a repeated key and reads the first: refuse it instead
   for (const auto& kv : map) {
     const std::string key = kv.first.Scalar();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      Fail(kv.first, key, "given twice in '" + section + "'", "keep one");
+    seen.push_back(key);
     bool known = false;
     for (const char* k : keys) known = known || key == k;
     if (known) continue;

@@ -32,7 +32,7 @@ class YamlReader {
 
   [[noreturn]] void Fail(const YAML::Node& at, const std::string& key, const std::string& problem,
                          const std::string& hint) const;
-  /// A section: must be a map whose keys are all in `keys`.
+  /// A section: must be a map whose keys are all in `keys`, none given twice.
   void CheckMap(const YAML::Node& map, const std::string& section, std::initializer_list<const char*> keys) const;
   /// The node of a key that must be present; a missing key points at its section.
   YAML::Node Required(const YAML::Node& map, const std::string& section, const std::string& key) const;

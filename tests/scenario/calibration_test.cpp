@@ -111,6 +111,8 @@ TEST(CalibrationTest, BadFilesGiveOneLineNamingTheFile) {
   EXPECT_EQ(Error(Replace(kValid, "commit: abc1234, date", "date")).substr(0, 28), "FILE:3: key 'commit': missin");
   EXPECT_EQ(Error(Replace(kValid, "openings:\n", "openings:\n  physics_step_ms: 0\n")),
             "FILE:3: key 'physics_step_ms': value 0 out of range: must lie in (0, 10]");
+  EXPECT_EQ(Error(Replace(kValid, "openings:\n", "openings:\n  physics_step_ms: 1\n  physics_step_ms: 0.5\n")),
+            "FILE:4: key 'physics_step_ms': given twice in 'openings': keep one");
   std::string missing = TempDir().Path("none.yaml");
   try {
     LoadCalibration(missing);

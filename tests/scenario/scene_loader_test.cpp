@@ -53,6 +53,9 @@ TEST_F(SceneLoaderTest, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(Error("format: slipsim-scene-1\ndurration_s: 1\n"),
             "FILE:2: key 'durration_s': unknown key in 'scene': expected one of arm, controller, description, "
             "duration_s, events, experiment, faults, format, gripper, metrics, name, objects, seed, slip, world");
+  // YAML would keep the first of a repeated key silently
+  EXPECT_EQ(Error("format: slipsim-scene-1\nduration_s: 1\nduration_s: 2\n"),
+            "FILE:3: key 'duration_s': given twice in 'scene': keep one");
   EXPECT_EQ(Error("format: slipsim-scene-1\nslip:\n  object: models/ball.urdf\n"),
             "FILE:3: key 'slip': give exactly one of open_units and grip_force_n: the grasp is either opened or held");
   EXPECT_EQ(Error("format: slipsim-scene-1\nslip:\n  object: no_such_thing\n  open_units: 3\n"),

@@ -35,7 +35,8 @@ expect_bad unknown_object "no_such_object: no such object or file" slip --object
 expect_bad unknown_object_grid "no_such_object: no such object or file" gridsearch --object no_such_object
 
 # calibrated openings hold for the step their grid search ran at (the file's physics_step_ms)
-sed '0,/^  provenance:/s//  physics_step_ms: 0.5\n  provenance:/' "$root/assets/calibration/calibration.yaml" >"$tmp/cal05.yaml"
+sed 's/^  physics_step_ms: 1$/  physics_step_ms: 0.5/' "$root/assets/calibration/calibration.yaml" >"$tmp/cal05.yaml"
+check "the shipped calibration records a 1 ms step" grep -q '^  physics_step_ms: 0.5$' "$tmp/cal05.yaml"
 expect_bad step_mismatch "were grid-searched at a 1 ms step and this scene steps at 0.5 ms" \
   run "$root/scenes/slip/slip_train_b.yaml" --set world.dt_ms=0.5
 SLIPSIM_CALIBRATION="$tmp/cal05.yaml" "$slipsim" run "$root/scenes/slip/slip_train_b.yaml" --set world.dt_ms=0.5 \
