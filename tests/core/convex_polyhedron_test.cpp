@@ -67,7 +67,7 @@ TEST(ConvexPolyhedronTest, TheNearestPointOfABoxIsTheClampWithEitherLoopOrder) {
       const Eigen::Vector3d clamp = p.cwiseMax(-h).cwiseMin(h);
       Eigen::Vector3d x(9, 9, 9);
       const bool found = NearestPointOnConvexPolyhedron(box, p, &x);
-      const int moved = (clamp.array() != p.array()).count();
+      const int moved = static_cast<int>((clamp.array() != p.array()).count());
       ++regions[moved];
       if (moved == 0) {
         EXPECT_FALSE(found) << p.transpose();

@@ -51,7 +51,9 @@ ContactPoint ContactAt(const std::string& object_urdf, bool box, const Eigen::Ve
 void ExpectSameContact(const std::string& urdf, bool box, const Eigen::Vector3d& centre, double depth_expected) {
   const ContactPoint exact = ContactAt(urdf, box, centre, true);
   const ContactPoint gjk = ContactAt(urdf, box, centre, false);
-  if (!std::isnan(depth_expected)) EXPECT_NEAR(exact.distance, -depth_expected, 1e-8) << centre.transpose();
+  if (!std::isnan(depth_expected)) {
+    EXPECT_NEAR(exact.distance, -depth_expected, 1e-8) << centre.transpose();
+  }
   const double rebuild = box ? 1e-8 : 5e-7;  // [m] the hull's second computation (above)
   EXPECT_NEAR(exact.distance, gjk.distance, rebuild) << centre.transpose();
   EXPECT_LT((exact.normal_W - gjk.normal_W).norm(), 1e-5) << centre.transpose();
