@@ -1,6 +1,5 @@
 #include "engine/sim/world.h"
 
-#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <spdlog/spdlog.h>
 
@@ -13,6 +12,7 @@
 #include "engine/sim/internal/bullet_bodies.h"
 #include "engine/sim/internal/multibody_contact_solver.h"
 #include "engine/sim/internal/separated_pair_algorithm.h"
+#include "engine/sim/internal/sphere_polyhedron_contact.h"
 
 namespace slip {
 
@@ -301,14 +301,14 @@ namespace {
 
 // distance along a ray to a convex polyhedron grown by `margin` (slab clipping over its face
 // planes); +inf on a miss. The ray is in the polyhedron's frame; `along[f]` is face f's normal dotted
-// with the ray's direction (shared by parallel rays).
-double RayConvexPolyhedron(const btConvexPolyhedron& poly, double margin, const btVector3& origin,
+// with the ray's direction (shared by parallel rays). Products summed in btVector3::dot's order.
+double RayConvexPolyhedron(const ConvexPolyhedron& poly, double margin, const btVector3& origin,
                            const double* along_of_face, double length) {
   double t_enter = 0.0, t_exit = length;
-  for (int f = 0; f < poly.m_faces.size(); ++f) {
-    const btScalar* plane = poly.m_faces[f].m_plane;
-    const btVector3 n(plane[0], plane[1], plane[2]);
-    const double dist = n.dot(origin) + plane[3] - margin;  // > 0: outside this face
+  for (int f = 0; f < poly.face_count(); ++f) {
+    const Eigen::Vector4d& plane = poly.planes[static_cast<size_t>(f)];
+    const double dist = plane[0] * origin.x() + plane[1] * origin.y() + plane[2] * origin.z() + plane[3] -
+                        margin;  // > 0: outside this face
     const double along = along_of_face[f];
     if (std::abs(along) < 1e-15) {
       if (dist > 0.0) return std::numeric_limits<double>::infinity();
@@ -331,29 +331,28 @@ void World::RayDistances(int body, const Eigen::Vector3d* from, int count, const
                                             : static_cast<const btCollisionObject*>(b.colliders[0].get());
   const btVector3 dir = ToBt(Eigen::Vector3d(direction.normalized()));
   for (int i = 0; i < count; ++i) distances[i] = std::numeric_limits<double>::infinity();
-  // compounds of convex polyhedra (the usual mesh hulls, boxes): exact slab clipping per child
+  // compounds of boxes and hulls (their core polyhedra, which the margin grows to the surface): exact slab
+  // clipping per child
   const auto* compound = dynamic_cast<const btCompoundShape*>(object->getCollisionShape());
   bool analytic = compound != nullptr;
   if (analytic)
-    for (int c = 0; c < compound->getNumChildShapes(); ++c) {
-      const auto* poly = dynamic_cast<const btPolyhedralConvexShape*>(compound->getChildShape(c));
-      analytic = analytic && poly != nullptr && poly->getConvexPolyhedron() != nullptr;
-    }
+    for (int c = 0; c < compound->getNumChildShapes(); ++c)
+      analytic = analytic && internal::PolyhedronOf(*compound->getChildShape(c)) != nullptr;
   if (analytic) {
     for (int c = 0; c < compound->getNumChildShapes(); ++c) {
-      const auto* poly = static_cast<const btPolyhedralConvexShape*>(compound->getChildShape(c));
+      const btCollisionShape& child = *compound->getChildShape(c);
+      const ConvexPolyhedron& polyhedron = *internal::PolyhedronOf(child);
       const btTransform X_child_W = (object->getWorldTransform() * compound->getChildTransform(c)).inverse();
       const btVector3 d_local = X_child_W.getBasis() * dir;
-      const btConvexPolyhedron& polyhedron = *poly->getConvexPolyhedron();
       thread_local std::vector<double> along;  // keeps its capacity: no allocation once grown
-      along.resize(static_cast<size_t>(polyhedron.m_faces.size()));
-      for (int f = 0; f < polyhedron.m_faces.size(); ++f) {
-        const btScalar* plane = polyhedron.m_faces[f].m_plane;
-        along[static_cast<size_t>(f)] = btVector3(plane[0], plane[1], plane[2]).dot(d_local);
+      along.resize(static_cast<size_t>(polyhedron.face_count()));
+      for (int f = 0; f < polyhedron.face_count(); ++f) {
+        const Eigen::Vector4d& plane = polyhedron.planes[static_cast<size_t>(f)];
+        along[static_cast<size_t>(f)] = plane[0] * d_local.x() + plane[1] * d_local.y() + plane[2] * d_local.z();
       }
       for (int i = 0; i < count; ++i) {
         const double t =
-            RayConvexPolyhedron(polyhedron, poly->getMargin(), X_child_W * ToBt(from[i]), along.data(), length);
+            RayConvexPolyhedron(polyhedron, child.getMargin(), X_child_W * ToBt(from[i]), along.data(), length);
         distances[i] = std::min(distances[i], t);
       }
     }

@@ -62,9 +62,7 @@ void ExpectSameContact(const std::string& urdf, bool box, const Eigen::Vector3d&
 }
 
 // [m] the tube's surface (margin included) from its axis along the horizontal direction at `angle`
-double SurfaceRadius(const std::string& urdf, double angle) {
-  World world;
-  const int tube = world.AddModel(LoadUrdf(urdf), Eigen::Isometry3d::Identity(), true);
+double SurfaceRadius(const World& world, int tube, double angle) {
   const Eigen::Vector3d u(std::cos(angle), std::sin(angle), 0.0);
   const Eigen::Vector3d from = 0.1 * u;
   double hit = 0.0;
@@ -74,14 +72,16 @@ double SurfaceRadius(const std::string& urdf, double angle) {
 
 TEST(SpherePolyhedronContactTest, TheTubeHullGivesGjksPointOverAFaceAndAnEdge) {
   const std::string urdf = ResolveObjectUrdf("train_b");
+  World world;
+  const int tube = world.AddModel(LoadUrdf(urdf), Eigen::Isometry3d::Identity(), true);
   // its 56 side faces' normals: find the one nearest +x, and the edge beside it, from the hull's own radii
   double face = 0.0, best = 1.0;
   for (int k = 0; k < 112; ++k) {
-    const double a = k * M_PI / 56.0, rho = SurfaceRadius(urdf, a);
+    const double a = k * M_PI / 56.0, rho = SurfaceRadius(world, tube, a);
     if (rho < best) best = rho, face = a;
   }
   const double edge = face + M_PI / 56.0;
-  const double rho_face = SurfaceRadius(urdf, face), rho_edge = SurfaceRadius(urdf, edge);
+  const double rho_face = SurfaceRadius(world, tube, face), rho_edge = SurfaceRadius(world, tube, edge);
   ASSERT_GT(rho_edge - rho_face, 1e-5);  // the edge stands out of the faces' tangent circle
   for (double depth : {-0.0001, 0.0002, 0.001}) {
     ExpectSameContact(urdf, false, (rho_face + kPad - depth) * Eigen::Vector3d(std::cos(face), std::sin(face), 0.0),

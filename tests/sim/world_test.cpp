@@ -253,5 +253,23 @@ TEST(WorldTest, MimicJointFollowsItsLeaderAndServoTracksTheTarget) {
   EXPECT_NEAR(q[1], 0.06, 1e-4);
 }
 
+// the taxel rays see a collision shape's own surface, margin included: a box's faces where its URDF size
+// puts them, a mesh hull's where its mesh is
+TEST(WorldTest, RaysHitABoxAtItsFaces) {
+  World world;
+  const std::string xml = "<robot name=\"box\"><link name=\"box\">" +
+                          Inertial(1.0, "0 0 0", 1e-3, 1e-3, 1e-3) +
+                          "<collision><geometry><box size=\"0.04 0.03 0.11\"/></geometry></collision></link></robot>";
+  const int box = world.AddModel(LoadUrdfString(xml, "box.urdf"), Eigen::Isometry3d::Identity(), true);
+  const Eigen::Vector3d from[2] = {{0.1, 0.003, 0.01}, {0.1, 0.0, 0.0}};
+  double hit[2] = {0.0, 0.0};
+  world.RayDistances(box, from, 2, -Eigen::Vector3d::UnitX(), 0.2, hit);
+  EXPECT_NEAR(hit[0], 0.08, 1e-12);
+  EXPECT_NEAR(hit[1], 0.08, 1e-12);
+  const Eigen::Vector3d above(0.0, 0.0, 0.1);
+  world.RayDistances(box, &above, 1, -Eigen::Vector3d::UnitZ(), 0.2, hit);
+  EXPECT_NEAR(hit[0], 0.1 - 0.055, 1e-12);
+}
+
 }  // namespace
 }  // namespace slip
