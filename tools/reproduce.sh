@@ -3,7 +3,8 @@
 #   1. the models: inspect the UR5, list the eight objects
 #   2. grid-search every object's opening (the paper's rule: the smallest of 0..15 units at which
 #      the object slips past 90 deg within 7 s)
-#   3. collect 200 demonstrations of the training objects (HDF5)
+#   3. collect 200 demonstrations of the training objects (HDF5), then count their label samples per
+#      1 deg bin and time their slips (dataset_stats.json)
 #   4. train the DPM (LibTorch): model.pt and the plain weight file model.weights.json that inference reads
 #   5. analyze it on the test split (MC dropout, Fig. 5-7)
 #   6. sweep the dpm_stopper's lookahead l = 0..19 on the training objects, then write the
@@ -101,6 +102,7 @@ collect() {
   "$slipsim" collect --out "$out/dataset.h5" --demos "$demos" --objects train_a,train_b --seed "$seed" \
     --open "train_a=$(opening_of train_a),train_b=$(opening_of train_b)" --jobs "$jobs" --json \
     > "$out/collect.json"
+  "$slipsim" dataset-stats --data "$out/dataset.h5" --seed "$seed" --json > "$out/dataset_stats.json"
 }
 
 train() {

@@ -19,6 +19,7 @@ add_library(slip_dpm_learning
   dpm_dataset_file.cpp
   dpm_dataset_index.cpp
   dpm_dataset_reader.cpp
+  dpm_dataset_stats.cpp
   dpm_demonstration.cpp
   dpm_samples.cpp
   dpm_sharded_collect.cpp

@@ -1,7 +1,7 @@
 slip_add_test(slip_dpm_tests unit
   SOURCES dpm_analysis_test.cpp dpm_features_test.cpp dpm_samples_test.cpp dpm_forward_test.cpp dpm_predictor_test.cpp
           dpm_model_archive_test.cpp dpm_weight_file_test.cpp dpm_dataset_file_test.cpp dpm_dataset_reader_test.cpp
-          dpm_window_set_test.cpp dpm_training_test.cpp
+          dpm_window_set_test.cpp dpm_training_test.cpp dpm_dataset_stats_test.cpp
   LIBS slip_dpm_training slip_tactile)
 slip_add_test(slip_dpm_sim_tests sim
   SOURCES dpm_collect_test.cpp

@@ -4,7 +4,12 @@ import glob
 import json
 import os
 
-from html_page import fmt, verdict
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from html_page import fmt, verdict  # noqa: E402
 
 PAPER_SIGMA = {20: 6.04, 40: 2.76, 60: 2.50, 80: 2.40, 100: 3.85, 120: 7.11, 140: 8.27, 160: 10.30}
 
@@ -25,6 +30,68 @@ def _data(page, results):
     page.paragraph(f"{c['demos']} demonstrations (paper: 200), {c['frames']} frames at 100 Hz (paper: 90,200 samples), "
                    f"{c['reached_180']} turned past 180 deg within the time limit, {c['skipped']} skipped; "
                    f"openings [units]: {openings}; seed {c['seed']}; {c['wall_s']:.1f} s wall.")
+
+
+def _bins_figure(stats, path):
+    b = stats["bins"]
+    edges = [b["from_deg"] + b["width_deg"] * k for k in range(b["count"])]
+    fig, ax = plt.subplots(figsize=(8, 3.4))
+    ax.step(edges, b["label"]["counts"], where="post", color="#1f5fa8", lw=1.0, label="by label (what trains)")
+    ax.step(edges, b["truth"]["counts"], where="post", color="#d08a00", lw=0.8, alpha=0.8, label="by the true angle")
+    ax.axhline(b["required"], color="#b00", lw=0.8, ls="--", label=f"the paper's least, {b['required']}")
+    ax.set_yscale("log")
+    ax.set_xlabel("angle [deg] (1 deg bins)")
+    ax.set_ylabel("frames per bin")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _dataset_stats(page, results):
+    """The paper's facts about its data (samples per 1 deg bin, rotation time) against the dataset's."""
+    path = os.path.join(results, "dataset_stats.json")
+    if not os.path.exists(path):
+        page.paragraph("(dataset_stats.json missing)", "fail")
+        return
+    s = _load(path)
+    b, boot = s["bins"], s["bins"]["label_bootstrap"]
+    label, truth = b["label"], b["truth"]
+    span = f"{b['from_deg']:.0f}..{b['to_deg']:.0f} deg"
+    train_b = next((o for o in s["objects"] if o["object"] == "train_b"), None)
+    rows = [
+        [f"every 1 deg bin of {span} holds >= {b['required']} label samples (the paper: 0..180 deg)",
+         f"least {label['least']} at {label['least_at_deg']:.0f} deg, {label['bins_meeting_required']} of "
+         f"{b['count']} bins; by the true angle least {truth['least']}", verdict(label["least"] >= b["required"])],
+        ["most / least populated bin (the paper: about 25)", fmt(label["most_over_least"], 1),
+         verdict(0 < label["most_over_least"] <= 40)],
+        ["mean rotation time 3..5 s (the paper: about 4 s)", fmt(s["rotation"]["mean_s"], 2, " s"),
+         verdict(3.0 <= s["rotation"]["mean_s"] <= 5.0)],
+    ]
+    if train_b:
+        rows.append(["Training B never turns faster than 150 deg/s over 100 ms (30..170 deg)",
+                     fmt(train_b["fastest_turn_deg_s"], 0, " deg/s"), verdict(train_b["fastest_turn_deg_s"] <= 150)])
+    page.table(["the paper's data", "this dataset", "verdict"], rows)
+    page.paragraph(
+        f"Counting noise: the least of the {b['smoothing_bins']}-bin moving average is {fmt(label['least_smoothed'], 1)} "
+        f"at {label['least_smoothed_at_deg']:.0f} deg (the density the bins scatter about). Over {boot['resamples']} "
+        f"bootstrap resamples of the demonstrations (seed {boot['seed']}) the least bin is "
+        f"{boot['least_q05']:.0f} / {boot['least_median']:.0f} / {boot['least_q95']:.0f} (5 / 50 / 95 %), and every bin "
+        f"reaches {b['required']} in {100 * boot['share_meeting_required']:.1f} % of them.", "note")
+    page.table(["object", "demos", "rotation mean / min / max [s]", "reached 180 deg", "rest angle [deg]",
+                "fastest 100 ms [deg/s]"],
+               [[o["object"], o["demos"],
+                 f"{o['rotation_mean_s']:.2f} / {o['rotation_min_s']:.2f} / {o['rotation_max_s']:.2f}",
+                 o["reached_180"], fmt(o["rest_angle_mean_deg"], 1) if o["reached_180"] < o["demos"] else "&ndash;",
+                 fmt(o["fastest_turn_deg_s"], 0)] for o in s["objects"]])
+    page.paragraph(f"Rotation time: from the slope to 180 deg, or to the first frame within "
+                   f"{s['rotation']['rest_tolerance_deg']:g} deg of the recording's last angle (collect keeps 0.3 s of "
+                   f"rest, so this reads a little earlier than on a full recording).", "note")
+    fig = os.path.join(page.out_dir, "figures", "label_bins.png")
+    _bins_figure(s, fig)
+    page.figure(fig, f"Frames per 1 deg bin, {span}, log scale (the paper: at least 200 everywhere, the low angles about "
+                     f"25 times more).")
 
 
 def _training(page, results):
@@ -103,5 +170,6 @@ def _analysis(page, results):
 
 def add(page, results):
     _data(page, results)
+    _dataset_stats(page, results)
     _training(page, results)
     _analysis(page, results)

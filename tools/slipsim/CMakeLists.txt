@@ -2,7 +2,8 @@
 # `slipsim train` execs slipsim_train (built next to it, the one program with LibTorch) on the same
 # command line; both declare the train options from train_command.cpp.
 add_executable(slipsim main.cpp inspect_command.cpp objects_command.cpp run_command.cpp slip_command.cpp)
-target_sources(slipsim PRIVATE collect_command.cpp train_command.cpp training_program.cpp analyze_command.cpp)
+target_sources(slipsim PRIVATE collect_command.cpp train_command.cpp training_program.cpp analyze_command.cpp
+  dataset_stats_command.cpp)
 target_link_libraries(slipsim PRIVATE slip_dpm_learning)
 add_executable(slipsim_train train_main.cpp train_command.cpp progress_line.cpp train_sweep.cpp sharded_options.cpp)
 target_link_libraries(slipsim_train PRIVATE slip_dpm_training slip_dpm_learning slip_scale slip_config slip_core CLI11::CLI11 fmt::fmt

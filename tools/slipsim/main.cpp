@@ -10,6 +10,7 @@
 #include "tools/slipsim/bench_command.h"
 #include "tools/slipsim/bridge_command.h"
 #include "tools/slipsim/collect_command.h"
+#include "tools/slipsim/dataset_stats_command.h"
 #include "tools/slipsim/evaluate_command.h"
 #include "tools/slipsim/inspect_command.h"
 #include "tools/slipsim/object_template_command.h"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   slip::cli::AddSlipCommand(app);
   slip::cli::AddGridSearchCommand(app);
   slip::cli::AddCollectCommand(app);
+  slip::cli::AddDatasetStatsCommand(app);
   // the training runs in slipsim_train (LibTorch): this process hands it the command line
   slip::cli::AddTrainCommand(app, [argv](const slip::cli::TrainOptions&) { slip::cli::ExecTrainingProgram(argv); });
   slip::cli::AddAnalyzeCommand(app);

@@ -151,10 +151,36 @@ expect_bad bench_missing_model "$tmp/none.pt: no such model file" bench --model 
 
 # the learning commands: help from slipsim itself; train runs in slipsim_train (the one program with
 # LibTorch), whose errors come back as one line and exit 2; a model of an older slipsim is refused
-for sub in collect train analyze; do
+for sub in collect dataset-stats train analyze; do
   "$slipsim" "$sub" --help >"$tmp/help" 2>&1
   check "$sub --help" test $? -eq 0
 done
+# dataset-stats: its bins match numpy's histogram of the file's labels; bad files are one line
+"$slipsim" collect --out "$tmp/two.h5" --demos 2 --objects train_a --open train_a=3 --quiet --json >/dev/null 2>&1
+check "collect of two demos" test $? -eq 0
+"$slipsim" dataset-stats --data "$tmp/two.h5" --bootstrap 50 --json >"$tmp/stats.json" 2>"$tmp/err"
+check "dataset-stats exit 0 ($(tail -1 "$tmp/err"))" test $? -eq 0
+check "dataset-stats agrees with numpy" /usr/bin/python3 - "$tmp/two.h5" "$tmp/stats.json" <<'PY'
+import json, sys
+import h5py, numpy as np
+f, s = h5py.File(sys.argv[1], "r"), json.load(open(sys.argv[2]))
+demos = list(f["demos"].values())
+label = np.degrees(np.concatenate([g["label_angle"][:] for g in demos]))
+truth = np.degrees(np.concatenate([g["true_angle"][:] for g in demos]))
+edges = np.arange(13, 171)
+assert s["demos"] == 2 and s["frames"] == len(label), s["frames"]
+assert s["bins"]["label"]["counts"] == np.histogram(label, bins=edges)[0].tolist()
+assert s["bins"]["truth"]["counts"] == np.histogram(truth, bins=edges)[0].tolist()
+b = s["bins"]["label_bootstrap"]
+assert b["resamples"] == 50 and b["least_q05"] <= b["least_median"] <= b["least_q95"]
+(o,) = s["objects"]
+assert o["object"] == "train_a" and o["demos"] == 2 and 1.0 < o["rotation_mean_s"] < 8.0, o
+assert 0 < o["fastest_turn_deg_s"] < 1000
+PY
+expect_bad stats_missing_data "$tmp/none.h5" dataset-stats --data "$tmp/none.h5"
+printf 'not hdf5' >"$tmp/junk.h5"
+expect_bad stats_junk_data "$tmp/junk.h5" dataset-stats --data "$tmp/junk.h5"
+
 "$slipsim" train --help >"$tmp/help" 2>&1
 check "train --help lists its options" grep -q -- "--hidden" "$tmp/help"
 check "train --help lists the inputs" grep -q -- "--input" "$tmp/help"
