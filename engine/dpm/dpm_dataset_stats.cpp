@@ -30,19 +30,20 @@ void CheckConfig(const DpmDatasetStatsConfig& c) {
 class Binning {
  public:
   explicit Binning(const DpmDatasetStatsConfig& c)
-      : from_(c.from_deg), width_(c.bin_deg), bins_(static_cast<int>(std::ceil((c.to_deg - c.from_deg) / c.bin_deg - 1e-9))) {}
+      : from_(c.from_deg), to_(c.to_deg), width_(c.bin_deg),
+        bins_(static_cast<int>(std::ceil((c.to_deg - c.from_deg) / c.bin_deg - 1e-9))) {}
   int bins() const { return bins_; }
   double LowerEdge(int k) const { return from_ + width_ * k; }
   void Add(const std::vector<double>& angles, std::vector<int64_t>& counts) const {
     for (double a : angles) {
       const double x = (a * kRadToDeg - from_) / width_;
-      if (!(x >= 0.0) || x >= bins_) continue;
+      if (!(x >= 0.0) || x >= bins_ || a * kRadToDeg >= to_) continue;
       ++counts[static_cast<size_t>(x)];
     }
   }
 
  private:
-  double from_, width_;
+  double from_, to_, width_;  // [deg]
   int bins_;
 };
 
@@ -83,6 +84,10 @@ double Quantile(const std::vector<double>& sorted, double q) {
   const auto i = static_cast<size_t>(x);
   if (i + 1 >= sorted.size()) return sorted.back();
   return sorted[i] + (x - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
+}
+
+bool AllFinite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
 
 DpmBinBootstrap Bootstrap(const std::vector<std::vector<int64_t>>& per_demo, const DpmDatasetStatsConfig& c) {
@@ -173,21 +178,24 @@ DpmDatasetStats ComputeDpmDatasetStats(DpmDemoSource& source, const DpmDatasetSt
     }
     DpmObjectSlipStats& o = *it;
     Sums& sum = sums[static_cast<size_t>(it - s.objects.begin())];
-    const double rotation = SlipRotationTime(d.time, d.true_angle, c.rest_tolerance_deg * deg);
-    const bool reached = !d.true_angle.empty() &&
-                         *std::max_element(d.true_angle.begin(), d.true_angle.end()) >= M_PI;
+    // the truth where the simulator recorded it, the labels on hardware (NaN truth)
+    const bool from_labels = !AllFinite(d.true_angle);
+    const std::vector<double>& motion = from_labels ? d.label_angle : d.true_angle;
+    const double rotation = SlipRotationTime(d.time, motion, c.rest_tolerance_deg * deg);
+    const bool reached = !motion.empty() && *std::max_element(motion.begin(), motion.end()) >= M_PI;
     o.rotation_min_s = o.demos == 0 ? rotation : std::min(o.rotation_min_s, rotation);
     o.rotation_max_s = o.demos == 0 ? rotation : std::max(o.rotation_max_s, rotation);
     ++o.demos;
     o.frames += d.frames();
     o.reached_180 += reached;
+    o.timed_from_labels += from_labels;
     sum.rotation += rotation;
     rotation_all += rotation;
-    if (!reached && !d.true_angle.empty()) {
-      sum.rest += d.true_angle.back() * kRadToDeg;
+    if (!reached && !motion.empty()) {
+      sum.rest += motion.back() * kRadToDeg;
       ++sum.resting;
     }
-    o.fastest_turn_deg_s = std::max(o.fastest_turn_deg_s, kRadToDeg * FastestTurn(d.time, d.true_angle, c.turn_window_s,
+    o.fastest_turn_deg_s = std::max(o.fastest_turn_deg_s, kRadToDeg * FastestTurn(d.time, motion, c.turn_window_s,
                                                                                     c.turn_from_deg * deg, c.turn_to_deg * deg));
   }
   for (size_t i = 0; i < s.objects.size(); ++i) {

@@ -3,7 +3,8 @@
 // every 1 deg bin (at least 200 per bin from 0 to 180 deg, the low angles about 25 times more), with a
 // bootstrap over the demonstrations for the counting noise of the least bin; and per object how the slips
 // went: the rotation time (slope to 180 deg, or to rest), the angle it rests at, the fastest 100 ms turn.
-// Motion figures read the simulator's truth, bins read both the labels (what trains) and the truth.
+// Motion figures read the simulator's truth, or the labels where the truth is not known (a demonstration
+// recorded on the robot stores NaN); bins read both the labels (what trains) and the truth.
 
 #include <cstdint>
 #include <string>
@@ -15,7 +16,7 @@ namespace slip {
 
 struct DpmDatasetStatsConfig {
   double from_deg = 13.0;           // first bin's lower edge: the paper cuts the labels below 13 deg [deg]
-  double to_deg = 170.0;            // last bin's upper edge [deg]
+  double to_deg = 170.0;            // last bin's upper edge; a last bin cut short by it counts below it only [deg]
   double bin_deg = 1.0;             // bin width [deg]
   int required_per_bin = 200;       // the paper's least count per bin (its balancing cap) [samples]
   int smoothing_bins = 5;           // moving average for the underlying density (odd, >= 1) [bins]
@@ -52,6 +53,7 @@ struct DpmObjectSlipStats {
   int demos = 0;
   int64_t frames = 0;
   int reached_180 = 0;
+  int timed_from_labels = 0;            // demos without a finite truth, whose motion figures read the labels
   double rotation_mean_s = 0.0, rotation_min_s = 0.0, rotation_max_s = 0.0;
   double rest_angle_mean_deg = 0.0;     // last angle of the demos that stayed short of 180 deg (0 if none)
   double fastest_turn_deg_s = 0.0;      // over any turn_window_s between turn_from_deg and turn_to_deg

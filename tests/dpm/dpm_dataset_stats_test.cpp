@@ -155,6 +155,7 @@ TEST(DpmDatasetStatsTest, PerObjectSlips) {
   ASSERT_EQ(s.objects.size(), 2u);
   const DpmObjectSlipStats& a = s.objects[0];
   EXPECT_EQ(a.object, "a");
+  EXPECT_EQ(a.timed_from_labels, 0);
   EXPECT_EQ(a.demos, 2);
   EXPECT_EQ(a.frames, 8);
   EXPECT_EQ(a.reached_180, 1);
@@ -166,6 +167,30 @@ TEST(DpmDatasetStatsTest, PerObjectSlips) {
   EXPECT_DOUBLE_EQ(s.objects[1].rest_angle_mean_deg, 172.0);
   EXPECT_DOUBLE_EQ(s.rotation_mean_s, (0.03 + 0.03 + 0.04) / 3.0);
   EXPECT_EQ(s.demos, 3);
+}
+
+TEST(DpmDatasetStatsTest, ALastBinCutShortCountsOnlyBelowTheUpperEdge) {
+  DpmDataset ds;
+  ds.demos.push_back(Demo("a", {10.5, 10.9, 11.0, 11.2, 11.4}, {10.5, 10.9, 11.0, 11.2, 11.4}));
+  DpmInMemorySource source(ds);
+  DpmDatasetStatsConfig c = TenBins();
+  c.to_deg = 11.3;  // bins [10, 11) and [11, 11.3)
+  const DpmBinCounts b = ComputeDpmDatasetStats(source, c).by_label;
+  EXPECT_EQ(b.counts, (std::vector<int64_t>{2, 2}));
+}
+
+TEST(DpmDatasetStatsTest, WithoutTruthTheMotionReadsTheLabels) {
+  DpmDataset ds;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ds.demos.push_back(Demo("robot", {10, 100, 172, 172}, {nan, nan, nan, nan}));  // recorded on hardware
+  DpmInMemorySource source(ds);
+  const DpmDatasetStats s = ComputeDpmDatasetStats(source, TenBins());
+  const DpmObjectSlipStats& o = s.objects.at(0);
+  EXPECT_EQ(o.timed_from_labels, 1);
+  EXPECT_DOUBLE_EQ(o.rotation_mean_s, 0.03);
+  EXPECT_DOUBLE_EQ(o.rest_angle_mean_deg, 172.0);
+  EXPECT_EQ(o.reached_180, 0);
+  EXPECT_EQ(s.by_truth.capped_total, 0);  // no truth to bin
 }
 
 TEST(DpmDatasetStatsTest, BadSettingsAndEmptyDatasetsAreConfigErrors) {

@@ -41,6 +41,7 @@ Json StatsJson(const DpmDatasetStats& s, const DpmDatasetStatsConfig& c, const s
                        {"demos", o.demos},
                        {"frames", o.frames},
                        {"reached_180", o.reached_180},
+                       {"timed_from_labels", o.timed_from_labels},
                        {"rotation_mean_s", o.rotation_mean_s},
                        {"rotation_min_s", o.rotation_min_s},
                        {"rotation_max_s", o.rotation_max_s},

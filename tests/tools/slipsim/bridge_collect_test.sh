@@ -29,6 +29,11 @@ check "collect on the robot exit 0 (got $rc: $(tail -1 "$TMP/collect.err"))" tes
 check "one demonstration" test "$(json "$TMP/collect.json" 'd["demos"]')" -eq 1
 check "it has frames" test "$(json "$TMP/collect.json" 'd["frames"]')" -gt 50
 check "the stream's labels passed 180 deg" test "$(json "$TMP/collect.json" 'd["reached_180"]')" -eq 1
+# a dataset recorded on the robot has no truth: dataset-stats times its slips from the labels
+"$SLIPSIM" dataset-stats --data "$TMP/real.h5" --bootstrap 0 --json > "$TMP/stats.json" 2> "$TMP/stats.err"
+check "dataset-stats of the robot's dataset (got $?: $(tail -1 "$TMP/stats.err"))" test -s "$TMP/stats.json"
+check "its motion read from the labels" test "$(json "$TMP/stats.json" 'd["objects"][0]["timed_from_labels"]')" -eq 1
+check "its labels passed 180 deg" test "$(json "$TMP/stats.json" 'd["objects"][0]["reached_180"]')" -eq 1
 if /usr/bin/python3 -c 'import h5py' 2> /dev/null; then
   # the labels are the stream's, relative to the slip pose: they rise at 60 deg/s
   check "labels from the stream" /usr/bin/python3 - "$TMP/real.h5" <<'PY'
