@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "engine/core/config_error.h"
@@ -60,17 +61,15 @@ DpmBinCounts Summarize(std::vector<int64_t> counts, const Binning& b, const DpmD
     s.bins_meeting_required += n >= c.required_per_bin;
     s.capped_total += std::min<int64_t>(n, c.required_per_bin);
   }
-  // the centred moving average where the whole window fits (all bins when it is wider than the range)
-  const int half = c.smoothing_bins / 2;
+  // the centred moving average over the centres whose whole window fits (narrowed to fit a short range)
   const int n = static_cast<int>(counts.size());
-  const int first = n > 2 * half ? half : 0, last = n > 2 * half ? n - half : n;
-  s.least_smoothed = -1.0;
-  for (int k = first; k < last; ++k) {
-    const int lo = n > 2 * half ? k - half : 0, hi = n > 2 * half ? k + half + 1 : n;
+  const int half = std::min(c.smoothing_bins / 2, (n - 1) / 2);
+  s.least_smoothed = std::numeric_limits<double>::infinity();
+  for (int k = half; k < n - half; ++k) {
     double sum = 0.0;
-    for (int i = lo; i < hi; ++i) sum += static_cast<double>(counts[static_cast<size_t>(i)]);
-    const double mean = sum / (hi - lo);
-    if (s.least_smoothed < 0.0 || mean < s.least_smoothed) {
+    for (int i = k - half; i <= k + half; ++i) sum += static_cast<double>(counts[static_cast<size_t>(i)]);
+    const double mean = sum / (2 * half + 1);
+    if (mean < s.least_smoothed) {
       s.least_smoothed = mean;
       s.least_smoothed_at_deg = b.LowerEdge(k);
     }

@@ -37,7 +37,8 @@ struct DpmBinCounts {
   double most_over_least = 0.0;     // 0 when a bin is empty
   int bins_meeting_required = 0;
   int64_t capped_total = 0;         // sum of min(count, required): what the paper's balancing keeps
-  double least_smoothed = 0.0;      // least of the counts' centred moving average (fewer bins at the ends)
+  double least_smoothed = 0.0;      // least of the counts' centred moving average, over the centres whose
+                                    // window fits (a window wider than the range is narrowed to fit)
   double least_smoothed_at_deg = 0.0;
 };
 

@@ -177,6 +177,9 @@ TEST(DpmDatasetStatsTest, ALastBinCutShortCountsOnlyBelowTheUpperEdge) {
   c.to_deg = 11.3;  // bins [10, 11) and [11, 11.3)
   const DpmBinCounts b = ComputeDpmDatasetStats(source, c).by_label;
   EXPECT_EQ(b.counts, (std::vector<int64_t>{2, 2}));
+  // the 3-bin average does not fit two bins: narrowed to one
+  EXPECT_DOUBLE_EQ(b.least_smoothed, 2.0);
+  EXPECT_DOUBLE_EQ(b.least_smoothed_at_deg, 10.0);
 }
 
 TEST(DpmDatasetStatsTest, WithoutTruthTheMotionReadsTheLabels) {
